@@ -1,0 +1,56 @@
+# Standalone build of the beem module against the installed OpenCV 4.6.
+# The same sources build inside an OpenCV source tree through modules/beem/CMakeLists.txt.
+cmake_minimum_required(VERSION 3.16)
+project(beem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BEEM_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" OFF)
+option(BEEM_BUILD_TESTS "Build opencv_test_beem and opencv_perf_beem (needs the OpenCV source for ts)" ON)
+option(BEEM_BUILD_SAMPLES "Build the sample apps" ON)
+
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+set(BEEM_WARNING_FLAGS -Wall -Wextra)
+if(BEEM_WARNINGS_AS_ERRORS)
+  list(APPEND BEEM_WARNING_FLAGS -Werror)
+endif()
+
+set(BEEM_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/modules/beem)
+file(GLOB BEEM_SOURCES CONFIGURE_DEPENDS ${BEEM_MODULE_DIR}/src/*.cpp)
+add_library(opencv_beem SHARED ${BEEM_SOURCES})
+target_include_directories(opencv_beem PUBLIC ${BEEM_MODULE_DIR}/include ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(opencv_beem PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
+target_compile_options(opencv_beem PRIVATE ${BEEM_WARNING_FLAGS})
+set_target_properties(opencv_beem PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                                             VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+if(BEEM_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+
+if(BEEM_BUILD_TESTS)
+  include(cmake/OpenCVTs.cmake)
+  enable_testing()
+  file(GLOB BEEM_TEST_SOURCES CONFIGURE_DEPENDS test/*.cpp)
+  add_executable(opencv_test_beem ${BEEM_TEST_SOURCES})
+  target_link_libraries(opencv_test_beem PRIVATE opencv_beem beem_opencv_ts)
+  target_compile_options(opencv_test_beem PRIVATE ${BEEM_WARNING_FLAGS})
+
+  file(GLOB BEEM_PERF_SOURCES CONFIGURE_DEPENDS perf/*.cpp)
+  add_executable(opencv_perf_beem ${BEEM_PERF_SOURCES})
+  target_link_libraries(opencv_perf_beem PRIVATE opencv_beem beem_opencv_ts)
+  target_compile_options(opencv_perf_beem PRIVATE ${BEEM_WARNING_FLAGS})
+
+  add_test(NAME opencv_test_beem COMMAND opencv_test_beem)
+  # A short validation run keeps the perf tests from rotting: one sample each, sanity checks on.
+  add_test(NAME opencv_perf_beem_validation
+           COMMAND opencv_perf_beem --perf_min_samples=1 --perf_force_samples=1 --perf_verify_sanity
+                   --perf_time_limit=0.5)
+  set_tests_properties(opencv_test_beem opencv_perf_beem_validation PROPERTIES TIMEOUT 900)
+endif()

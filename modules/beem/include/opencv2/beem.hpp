@@ -1,0 +1,151 @@
+// This file is part of the beem module. See LICENSE and README.md at the top of the repository.
+#ifndef OPENCV_BEEM_HPP
+#define OPENCV_BEEM_HPP
+
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+
+/**
+@defgroup beem Balanced Exploration and Exploitation Model search (BEEM)
+
+Robust estimation of the fundamental matrix from SIFT correspondences, after L. Goshen and
+I. Shimshoni, "Balanced Exploration and Exploitation Model Search for Efficient Epipolar Geometry
+Estimation" @cite Goshen2008BEEM. The estimator uses the keypoints' scale and orientation (a
+hypothesis from two SIFT correspondences), each match's nearest/second-nearest distance ratio (an
+inlier prior), and a search that balances global exploration, local exploration around the best
+model and LO-RANSAC exploitation. It is meant for scenes where USAC fails: few inliers (10-30%)
+and most of them on a plane or in one small region.
+
+@{
+  @defgroup beem_prior Inlier priors: ratio densities and the outlier-model support distribution
+  @defgroup beem_geometry Minimal solvers and point generation used by the estimator
+  @defgroup beem_data Two-view cases: matching, synthetic scenes and case files
+@}
+*/
+
+namespace cv {
+namespace beem {
+class RatioPrior;
+class OutlierSupportDistribution;
+}  // namespace beem
+
+//! @addtogroup beem
+//! @{
+
+/** @brief Parameters of findFundamentalMatBEEM.
+
+Every constant of the paper is a field; the defaults are the paper's unless said otherwise.
+*/
+struct CV_EXPORTS_W_SIMPLE BEEMParams {
+    CV_WRAP BEEMParams();
+
+    /** Sampson distance (px) under which a keypoint's centre point is consistent with a model.
+        The three other points of a keypoint use `threshold * sqrt(s * s')`, s = KeyPoint::size/2.
+        Default 1.5. */
+    CV_PROP_RW double threshold;
+    /** Confidence: a model is returned only when the probability P_q that it is not an outlier
+        model reaches it; also used in the standard RANSAC bound (eq. 1) that ends a search whose
+        best model never reaches P_q = 1. Default 0.99. */
+    CV_PROP_RW double confidence;
+    /** Hard cap on all samples drawn (global, local exploration and exploitation). Default 10000. */
+    CV_PROP_RW int maxIterations;
+    /** Seed of the estimator's own random generator; cv::theRNG() is not touched. Same seed and same
+        input give the same output. Default 0. */
+    CV_PROP_RW int randomSeed;
+    /** Correspondences with a distance ratio above it are not used (mask 0), r_thresh. Default 0.8. */
+    CV_PROP_RW double ratioThreshold;
+    /** Offset l of the three extra points from the keypoint centre, in KeyPoint::size units:
+        l = 7/8 * w/2 with OpenCV SIFT's descriptor window w = 4 bins * 3 sigma = 6 * size.
+        Default 2.625. */
+    CV_PROP_RW double pointOffset;
+    /** N_F, the largest sample of the exploitation (LO-RANSAC) inner sampling; local exploration
+        draws N_F - 1 from the best support. Default 14. */
+    CV_PROP_RW int maxInnerSample;
+    /** I_LO, exploitation iterations without improvement before leaving the state. Default 10. */
+    CV_PROP_RW int maxNoImprovement;
+    /** Support fraction |S|/|C| above which a model cannot be an outlier model: P_om = 1 there.
+        Default 0.035. */
+    CV_PROP_RW double outlierSupportLimit;
+    /** N_R, the number of CDF equations of the inlier-rate least-squares fit. Default 20. */
+    CV_PROP_RW int cdfPoints;
+    /** Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat cannot turn
+        the priors off. Default 0.05. */
+    CV_PROP_RW double minPriorInlierRate;
+    /** When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the inlier
+        ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
+    CV_PROP_RW bool adaptPrior;
+    /** Iterations minimising the Sampson error of the final rank-2 refit. Default 5. */
+    CV_PROP_RW int refineIterations;
+
+    /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
+    Ptr<beem::RatioPrior> ratioPrior;
+    /** P_om; empty means the shipped default (beem::OutlierSupportDistribution::createDefault()). */
+    Ptr<beem::OutlierSupportDistribution> outlierSupport;
+};
+
+/** @brief What findFundamentalMatBEEM did. */
+struct CV_EXPORTS_W_SIMPLE BEEMReport {
+    CV_WRAP BEEMReport();
+    enum StopReason {
+        STOP_NONE = 0,            //!< the search did not run (too few usable correspondences)
+        STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
+        STOP_RANSAC_BOUND = 2,    //!< the standard bound of eq. (1) for 2-SIFT samples was reached
+        STOP_MAX_ITERATIONS = 3   //!< BEEMParams::maxIterations samples were drawn
+    };
+    CV_PROP_RW int iterations;             //!< all samples drawn
+    CV_PROP_RW int globalExplorations;     //!< global exploration samples (the paper's parenthesised count)
+    CV_PROP_RW int localExplorations;      //!< local exploration samples
+    CV_PROP_RW int exploitations;          //!< times the exploitation state was entered
+    CV_PROP_RW double estimatedInlierRate; //!< alpha-hat from the prior fit
+    CV_PROP_RW double priorScale;          //!< scale of the inlier ratio density (1 = as learned)
+    CV_PROP_RW double priorFitResidual;    //!< RMS residual of the CDF fit
+    CV_PROP_RW int usedCorrespondences;    //!< |C|: correspondences with ratio <= ratioThreshold
+    CV_PROP_RW int bestSupport;            //!< |S_best| at the end of the search (all four points)
+    CV_PROP_RW int inliers;                //!< non-zero entries of the returned mask
+    CV_PROP_RW double modelQuality;        //!< P_q of the best model when the search stopped
+    CV_PROP_RW int stopReason;             //!< a StopReason
+    CV_PROP_RW bool modelFound;            //!< false when an empty Mat was returned
+};
+
+/** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
+
+@param keypoints1 keypoints of the first image; keypoints1[i] corresponds to keypoints2[i].
+       KeyPoint::pt, ::size (diameter, px) and ::angle (degrees) are used.
+@param keypoints2 keypoints of the second image, same length.
+@param ratios N distance ratios (nearest / second-nearest descriptor distance) in [0, 1], CV_32F or
+       CV_64F. Correspondences above BEEMParams::ratioThreshold are not used.
+@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model (centre point
+       within BEEMParams::threshold, Sampson distance), like cv::findFundamentalMat's.
+@param params the parameters.
+@return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
+        fewer than two usable correspondences or no model with support above chance.
+
+Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, negative size)
+throws cv::Exception naming the argument.
+*/
+CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
+                                        const std::vector<KeyPoint>& keypoints2, InputArray ratios,
+                                        OutputArray mask = noArray(),
+                                        const BEEMParams& params = BEEMParams());
+
+/** @overload Also fills @p report. */
+CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
+                                        const std::vector<KeyPoint>& keypoints2, InputArray ratios,
+                                        OutputArray mask, const BEEMParams& params,
+                                        CV_OUT BEEMReport& report);
+
+/** @overload The shape of cv::findFundamentalMat(points1, points2, method, ransacReprojThreshold,
+confidence, maxIters, mask): the other parameters keep their defaults. */
+CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
+                                        const std::vector<KeyPoint>& keypoints2, InputArray ratios,
+                                        double threshold, double confidence, int maxIters,
+                                        OutputArray mask = noArray());
+
+//! @}
+}  // namespace cv
+
+#include "opencv2/beem/prior.hpp"
+#include "opencv2/beem/geometry.hpp"
+#include "opencv2/beem/two_view_case.hpp"
+
+#endif  // OPENCV_BEEM_HPP

@@ -1,0 +1,139 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#ifndef OPENCV_BEEM_PRIOR_HPP
+#define OPENCV_BEEM_PRIOR_HPP
+
+#include <opencv2/core.hpp>
+
+namespace cv {
+namespace beem {
+
+//! @addtogroup beem_prior
+//! @{
+
+/** @brief Result of fitting the inlier rate alpha of a mixture of ratio distributions. */
+struct CV_EXPORTS InlierRateFit {
+    double alpha = 0;     //!< alpha-hat, in [0, 1]
+    double scale = 1;     //!< scale c of the inlier ratios (r = c * r_learned); 1 = as learned
+    double residual = 0;  //!< RMS residual of the N_R CDF equations
+};
+
+/** @brief Inlier and outlier distance-ratio distributions (Section III of the paper).
+
+Holds the two samples S_in and S_out of distance ratios, estimates f_in and f_out by Gaussian kernel
+density estimation (Silverman's bandwidth, reflected at 0 and 1), fits the inlier rate of a set of
+ratios by least squares on the empirical CDFs, and turns ratios into inlier probabilities with
+Bayes' rule (eq. 2). The samples are swappable: learn them from your own labelled image pairs
+(samples/beem_learn_prior) and load them with load().
+*/
+class CV_EXPORTS RatioPrior {
+public:
+    /** @param inlierRatios S_in, ratios of known inliers in [0, 1] (at least 10)
+        @param outlierRatios S_out, ratios of known outliers in [0, 1] (at least 10) */
+    RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
+
+    /** The samples shipped with the module, learned from the real image pairs of opencv-doc
+        (one shared instance). */
+    static Ptr<RatioPrior> createDefault();
+    /** Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file. */
+    static Ptr<RatioPrior> load(const String& filename);
+    void save(const String& filename) const;
+    void write(FileStorage& fs) const;
+
+    const std::vector<float>& inlierSamples() const { return inliers_; }
+    const std::vector<float>& outlierSamples() const { return outliers_; }
+
+    /** f_in(r / scale) / scale: the KDE of S_in, stretched by @p scale. */
+    double inlierDensity(double r, double scale = 1) const;
+    /** f_out(r): the KDE of S_out. */
+    double outlierDensity(double r) const;
+    /** Empirical CDF of S_in at r / scale. */
+    double inlierCdf(double r, double scale = 1) const;
+    /** Empirical CDF of S_out at r. */
+    double outlierCdf(double r) const;
+
+    /** @brief Fits alpha by least squares on N_R CDF equations
+        F_r(rho_j) = alpha F_in(rho_j) + (1 - alpha) F_out(rho_j), rho_j = j r_thresh / (N_R + 1).
+
+    The CDFs are conditioned on r <= r_thresh, so alpha is the inlier rate among the ratios used.
+    With @p adaptScale, a scale of the inlier ratios is fitted too, and kept when it explains the
+    data clearly better than the learned densities (a blurred or noisy pair, another detector).
+    @param ratios the ratios of the correspondences used (those above ratioThreshold are ignored)
+    */
+    InlierRateFit fitInlierRate(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
+                                bool adaptScale) const;
+
+    /** P_in(r) of eq. (2) with the densities conditioned on r <= r_thresh. */
+    double inlierProbability(double r, double alpha, double scale = 1) const;
+
+private:
+    double densityFromTable(const std::vector<float>& table, double r) const;
+    std::vector<float> inliers_, outliers_;  // sorted
+    std::vector<float> inlierTable_, outlierTable_;  // KDE tabulated on a fine grid over [0, 1]
+};
+
+/** @brief P_om: the distribution of the support of outlier models (Section V).
+
+Holds samples of the fraction of correspondences that support a 2-SIFT-NSC model fitted to two
+wrong matches, beyond the two sampled correspondences themselves (they support their own model by
+construction), recorded on unrelated image pairs. cdf() is the empirical CDF with one more
+sample placed at the support limit, so P_om reaches 1 only at the limit or beyond.
+*/
+class CV_EXPORTS OutlierSupportDistribution {
+public:
+    explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
+    static Ptr<OutlierSupportDistribution> createDefault();
+    /** Reads `outlier_support_fractions` from a FileStorage file. */
+    static Ptr<OutlierSupportDistribution> load(const String& filename);
+    void save(const String& filename) const;
+    void write(FileStorage& fs) const;
+    const std::vector<float>& samples() const { return samples_; }
+
+    /** P_om(fraction): probability that an outlier model has at most this fraction of chance
+        supporters; 1 at and above @p supportLimit. */
+    double cdf(double fraction, double supportLimit) const;
+
+private:
+    std::vector<float> samples_;  // sorted
+};
+
+/** @brief P_q = P_om((N_best - 1) / N)^I, the probability that the best model is not an outlier model.
+
+Supports are counted beyond the two correspondences of a 2-SIFT sample, as P_om is:
+the fraction is (N_best - 1 - 2) / (N - 2).
+@param pom P_om
+@param bestSupport N_best, support of the best model
+@param numCorrespondences N = |C|
+@param iterations I, exploration samples drawn so far
+@param supportLimit where P_om reaches 1 (BEEMParams::outlierSupportLimit)
+*/
+CV_EXPORTS double modelQuality(const OutlierSupportDistribution& pom, int bestSupport,
+                               int numCorrespondences, int iterations, double supportLimit);
+
+/** @brief The stopping rule of Section VI.
+
+The search ends once, in the last |C| - |S_best| exploration samples, S_best was not updated and P_q
+was 1. Feed it one exploration sample at a time.
+*/
+class CV_EXPORTS BEEMTermination {
+public:
+    explicit BEEMTermination(int numCorrespondences) : n_(numCorrespondences) {}
+    /** Records one exploration sample, after which S_best has @p bestSupport members and P_q is
+        @p modelQuality; @p bestUpdated tells whether that sample (or the exploitation it led to)
+        updated S_best. */
+    void update(bool bestUpdated, double modelQuality, int bestSupport);
+    /** Whether the criterion is met. */
+    bool done() const { return stable_ > 0 && stable_ >= n_ - best_; }
+    /** Samples in a row without an update of S_best at P_q = 1. */
+    int stableSamples() const { return stable_; }
+
+private:
+    int n_;
+    int best_ = 0;
+    int stable_ = 0;
+};
+
+//! @}
+}  // namespace beem
+}  // namespace cv
+
+#endif  // OPENCV_BEEM_PRIOR_HPP

@@ -1,0 +1,38 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#ifndef OPENCV_BEEM_FUNDAMENTAL_SOLVERS_HPP
+#define OPENCV_BEEM_FUNDAMENTAL_SOLVERS_HPP
+
+#include <Eigen/Core>
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+/** One point correspondence (x1, y1, x2, y2) in pixels. */
+using PointPair = Eigen::Vector4d;
+
+/** Normalized eight-point algorithm on n >= 8 pairs, optionally weighted (IRLS), with or without
+    the rank-2 projection. Returns the number of solutions (1, or 0 if degenerate). */
+int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool enforceRank2,
+                   Eigen::Matrix3d& F);
+
+/** Seven-point algorithm on exactly seven pairs. Returns the number of real solutions (0..3). */
+int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]);
+
+/** Squared Sampson distance of (x1, y1) <-> (x2, y2) from F (x2^T F x1 = 0). */
+inline double sampsonSquared(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2) {
+    const double a = F(0, 0) * x1 + F(0, 1) * y1 + F(0, 2);
+    const double b = F(1, 0) * x1 + F(1, 1) * y1 + F(1, 2);
+    const double c = F(2, 0) * x1 + F(2, 1) * y1 + F(2, 2);
+    const double d = F(0, 0) * x2 + F(1, 0) * y2 + F(2, 0);
+    const double e = F(0, 1) * x2 + F(1, 1) * y2 + F(2, 1);
+    const double r = x2 * a + y2 * b + c;
+    const double g = a * a + b * b + d * d + e * e;
+    return g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
+}
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv
+
+#endif  // OPENCV_BEEM_FUNDAMENTAL_SOLVERS_HPP

@@ -1,0 +1,12 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#ifndef OPENCV_BEEM_PERF_PRECOMP_HPP
+#define OPENCV_BEEM_PERF_PRECOMP_HPP
+
+#include <opencv2/ts.hpp>
+#include <opencv2/beem.hpp>
+
+namespace opencv_test {
+using namespace cv::beem;
+}  // namespace opencv_test
+
+#endif  // OPENCV_BEEM_PERF_PRECOMP_HPP
