@@ -4,6 +4,7 @@
 
 #include <opencv2/ts.hpp>
 #include <opencv2/beem.hpp>
+#include <opencv2/calib3d.hpp>
 
 namespace opencv_test {
 using namespace cv::beem;

@@ -1,6 +1,9 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "precomp.hpp"
 
+#include "beem_search.hpp"
+#include "final_refinement.hpp"
+
 namespace cv {
 
 BEEMParams::BEEMParams()
@@ -33,9 +36,159 @@ BEEMReport::BEEMReport()
       stopReason(STOP_NONE),
       modelFound(false) {}
 
-Mat findFundamentalMatBEEM(const std::vector<KeyPoint>&, const std::vector<KeyPoint>&, InputArray,
-                           OutputArray, const BEEMParams&, BEEMReport&) {
-    CV_Error(Error::StsNotImplemented, "findFundamentalMatBEEM: the estimator is not implemented yet");
+namespace {
+
+void checkParams(const BEEMParams& p) {
+    if (!(p.threshold > 0) || !std::isfinite(p.threshold))
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: threshold = %g must be > 0", p.threshold));
+    if (!(p.confidence > 0 && p.confidence < 1))
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: confidence = %g must be in (0, 1)", p.confidence));
+    if (p.maxIterations < 1)
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: maxIterations = %d must be >= 1", p.maxIterations));
+    if (!(p.ratioThreshold > 0 && p.ratioThreshold <= 1))
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: ratioThreshold = %g must be in (0, 1]", p.ratioThreshold));
+    if (!(p.pointOffset > 0) || !std::isfinite(p.pointOffset))
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: pointOffset = %g must be > 0", p.pointOffset));
+    if (p.maxInnerSample < 8)
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: maxInnerSample = %d must be >= 8", p.maxInnerSample));
+    if (p.maxNoImprovement < 1)
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: maxNoImprovement = %d must be >= 1", p.maxNoImprovement));
+    if (!(p.outlierSupportLimit > 0 && p.outlierSupportLimit <= 1))
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: outlierSupportLimit = %g must be in (0, 1]",
+                                         p.outlierSupportLimit));
+    if (p.cdfPoints < 1)
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: cdfPoints = %d must be >= 1", p.cdfPoints));
+    if (!(p.minPriorInlierRate >= 0 && p.minPriorInlierRate < 1))
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: minPriorInlierRate = %g must be in [0, 1)",
+                                         p.minPriorInlierRate));
+    if (p.refineIterations < 0)
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: refineIterations = %d must be >= 0", p.refineIterations));
+}
+
+void checkKeypoints(const std::vector<KeyPoint>& k, const char* name) {
+    for (size_t i = 0; i < k.size(); i++) {
+        const KeyPoint& p = k[i];
+        if (!std::isfinite(p.pt.x) || !std::isfinite(p.pt.y))
+            CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].pt is not finite", name, (int)i));
+        if (!std::isfinite(p.angle))
+            CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].angle is not finite", name, (int)i));
+        if (!(p.size >= 0) || !std::isfinite(p.size))
+            CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].size = %g must be finite and >= 0", name,
+                                         (int)i, (double)p.size));
+    }
+}
+
+std::vector<float> readRatios(InputArray ratios, size_t n) {
+    if (ratios.empty() && n == 0) return {};
+    Mat r = ratios.getMat();
+    if (r.channels() != 1 || (r.depth() != CV_32F && r.depth() != CV_64F))
+        CV_Error(Error::StsUnsupportedFormat, "findFundamentalMatBEEM: ratios must be single-channel CV_32F or CV_64F");
+    if (r.total() != n || (r.rows != 1 && r.cols != 1))
+        CV_Error_(Error::StsUnmatchedSizes, ("findFundamentalMatBEEM: ratios must be a vector of %d values (one per "
+                                             "correspondence), got %dx%d",
+                                             (int)n, r.rows, r.cols));
+    // Checked in double so that a CV_64F value just outside [0, 1] is not rounded into it.
+    Mat rd;
+    r.reshape(1, 1).convertTo(rd, CV_64F);
+    std::vector<float> v(n);
+    for (size_t i = 0; i < n; i++) {
+        const double value = rd.at<double>((int)i);
+        if (!(value >= 0 && value <= 1))
+            CV_Error_(Error::StsOutOfRange,
+                      ("findFundamentalMatBEEM: ratios[%d] = %g is outside [0, 1] (or NaN)", (int)i, value));
+        v[i] = (float)value;
+    }
+    return v;
+}
+
+void writeMask(OutputArray mask, size_t n, const std::vector<int>& usedIndex, const std::vector<int>& inliers) {
+    if (!mask.needed()) return;
+    mask.create((int)n, 1, CV_8U);
+    Mat m = mask.getMat();
+    m.setTo(Scalar::all(0));
+    for (int i : inliers) m.at<uchar>(usedIndex[i]) = 1;
+}
+
+}  // namespace
+
+Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                           InputArray ratiosArray, OutputArray mask, const BEEMParams& params, BEEMReport& report) {
+    report = BEEMReport();
+    if (keypoints1.size() != keypoints2.size())
+        CV_Error_(Error::StsUnmatchedSizes, ("findFundamentalMatBEEM: keypoints1 (%d) and keypoints2 (%d) must have "
+                                             "the same size",
+                                             (int)keypoints1.size(), (int)keypoints2.size()));
+    const size_t n = keypoints1.size();
+    const std::vector<float> ratios = readRatios(ratiosArray, n);
+    checkKeypoints(keypoints1, "keypoints1");
+    checkKeypoints(keypoints2, "keypoints2");
+    checkParams(params);
+
+    const Ptr<beem::RatioPrior> prior = params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
+    const Ptr<beem::OutlierSupportDistribution> pom =
+        params.outlierSupport ? params.outlierSupport : beem::OutlierSupportDistribution::createDefault();
+
+    // C: the correspondences under the ratio threshold, with their four points and P_in.
+    std::vector<int> usedIndex;
+    std::vector<beem::detail::SiftCorrespondence> corr;
+    std::vector<beem::detail::PointPair> centres;
+    for (size_t i = 0; i < n; i++) {
+        if (!(ratios[i] <= params.ratioThreshold)) continue;
+        usedIndex.push_back((int)i);
+        beem::detail::SiftCorrespondence c;
+        Point2d p1[4], p2[4];
+        beem::twoSiftPoints(keypoints1[i], params.pointOffset, p1);
+        beem::twoSiftPoints(keypoints2[i], params.pointOffset, p2);
+        for (int k = 0; k < 4; k++) {
+            c.x1[k] = p1[k].x;
+            c.y1[k] = p1[k].y;
+            c.x2[k] = p2[k].x;
+            c.y2[k] = p2[k].y;
+        }
+        // s = size / 2, the SIFT scale sigma of OpenCV's keypoints.
+        c.offThreshold2 = params.threshold * params.threshold * (0.5 * keypoints1[i].size) * (0.5 * keypoints2[i].size);
+        corr.push_back(c);
+        centres.emplace_back(p1[0].x, p1[0].y, p2[0].x, p2[0].y);
+    }
+    report.usedCorrespondences = (int)corr.size();
+
+    const beem::InlierRateFit fit = prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints,
+                                                         params.adaptPrior);
+    report.estimatedInlierRate = fit.alpha;
+    report.priorScale = fit.scale;
+    report.priorFitResidual = fit.residual;
+
+    std::vector<int> inliers;
+    Mat F;
+    if (corr.size() >= 2) {
+        // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors silent;
+        // the floor keeps their ordering and relative weights meaningful.
+        const double alpha = std::max(fit.alpha, params.minPriorInlierRate);
+        std::vector<double> pin(corr.size());
+        for (size_t j = 0; j < corr.size(); j++)
+            pin[j] = prior->inlierProbability(ratios[usedIndex[j]], alpha, fit.scale, params.ratioThreshold);
+
+        beem::detail::BEEMSearch search(corr, pin, params, *pom);
+        const beem::detail::Model best = search.run(report);
+        Eigen::Matrix3d Fe;
+        if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
+            beem::detail::refineFinalModel(centres, best.F, best.support, params.threshold,
+                                           params.refineIterations, Fe, inliers)) {
+            F.create(3, 3, CV_64F);
+            for (int r = 0; r < 3; r++)
+                for (int c = 0; c < 3; c++) F.at<double>(r, c) = Fe(r, c);
+            report.modelFound = true;
+        } else {
+            inliers.clear();
+        }
+    }
+    report.inliers = (int)inliers.size();
+    writeMask(mask, n, usedIndex, inliers);
+    return F;
 }
 
 Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,

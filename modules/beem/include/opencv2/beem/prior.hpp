@@ -62,8 +62,9 @@ public:
     InlierRateFit fitInlierRate(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                 bool adaptScale) const;
 
-    /** P_in(r) of eq. (2) with the densities conditioned on r <= r_thresh. */
-    double inlierProbability(double r, double alpha, double scale = 1) const;
+    /** P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold and
+        both densities conditioned on that. */
+    double inlierProbability(double r, double alpha, double scale = 1, double ratioThreshold = 1) const;
 
 private:
     double densityFromTable(const std::vector<float>& table, double r) const;

@@ -1,0 +1,122 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "precomp.hpp"
+
+#include "beem_search.hpp"
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
+                       const BEEMParams& params, const OutlierSupportDistribution& pom)
+    : corr_(corr), pin_(inlierProbability), params_(params), pom_(pom), scorer_(corr, params.threshold) {}
+
+void BEEMSearch::bestUpdated(const Model& best) {
+    const int n = (int)corr_.size();
+    std::vector<char> inBest(n, 0);
+    for (int i : best.support) inBest[i] = 1;
+    outsideByProbability_.clear();
+    for (int i = 0; i < n; i++)
+        if (!inBest[i]) outsideByProbability_.push_back(i);
+    // Ties keep index order so that the search stays deterministic.
+    std::stable_sort(outsideByProbability_.begin(), outsideByProbability_.end(),
+                     [this](int a, int b) { return pin_[a] > pin_[b]; });
+    nextOutside_ = 0;
+    best_.reset(best.support, pin_);
+    outside_.reset(outsideByProbability_, pin_);
+}
+
+Model BEEMSearch::run(BEEMReport& report) {
+    const int n = (int)corr_.size();
+    RNG rng((uint64)(int64)params_.randomSeed);
+    std::vector<int> everyone(n);
+    for (int i = 0; i < n; i++) everyone[i] = i;
+    all_.reset(everyone, pin_);
+
+    Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement);
+    BEEMTermination termination(n);
+    Model best, candidate;
+    std::vector<int> sample, members, drawn;
+    std::vector<PointPair> buffer;
+    size_t bestGlobal = 0, bestLocal = 0;
+    int explorations = 0;
+    double quality = 0;
+    report.stopReason = BEEMReport::STOP_MAX_ITERATIONS;
+    const double logFailure = std::log(1.0 - params_.confidence);
+
+    while (report.iterations < params_.maxIterations) {
+        // Model quality estimation chose the state: local exploration with probability P_q.
+        const bool local = best.support.size() >= 2 && rng.uniform(0.0, 1.0) < quality;
+        sample.clear();
+        int extra = -1;
+        if (!local) {
+            all_.draw(rng, 2, sample);
+            report.globalExplorations++;
+        } else {
+            if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
+                report.stopReason = BEEMReport::STOP_CONVERGED;
+                break;
+            }
+            const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
+            best_.draw(rng, k, sample);
+            if (quality < 1.0) {
+                drawn.clear();
+                outside_.draw(rng, 1, drawn);
+                extra = drawn[0];
+            } else {
+                extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
+            }
+            report.localExplorations++;
+        }
+        report.iterations++;
+        explorations++;
+
+        Eigen::Matrix3d F[3];
+        const int count = modelFromSample(corr_, sample, extra, buffer, F);
+        candidate.support.clear();
+        for (int m = 0; m < count; m++) {
+            scorer_.score(F[m], &members);
+            if (m == 0 || members.size() > candidate.support.size()) {
+                candidate.F = F[m];
+                candidate.support.swap(members);
+            }
+        }
+
+        bool updated = false;
+        size_t& stateBest = local ? bestLocal : bestGlobal;
+        if (count > 0 && candidate.support.size() > stateBest) {
+            stateBest = candidate.support.size();
+            report.exploitations++;
+            exploitation.run(candidate, rng, report.iterations, params_.maxIterations);
+            if (candidate.support.size() > best.support.size()) {
+                best = candidate;
+                bestUpdated(best);
+                updated = true;
+            }
+        }
+
+        quality = modelQuality(pom_, (int)best.support.size(), n, explorations, params_.outlierSupportLimit);
+        termination.update(updated, quality, (int)best.support.size());
+        if (termination.done()) {
+            report.stopReason = BEEMReport::STOP_CONVERGED;
+            break;
+        }
+        // A best model that never reaches P_q = 1 is not left to run to the cap when the standard
+        // bound of eq. (1) for 2-SIFT samples at its inlier rate says the search is complete.
+        if (quality < 1.0 && !best.support.empty()) {
+            const double w = (double)best.support.size() / n;
+            const double needed = w < 1 ? logFailure / std::log(1.0 - w * w) : 0;
+            if (report.globalExplorations >= needed) {
+                report.stopReason = BEEMReport::STOP_RANSAC_BOUND;
+                break;
+            }
+        }
+    }
+    report.modelQuality = quality;
+    report.bestSupport = (int)best.support.size();
+    return best;
+}
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv

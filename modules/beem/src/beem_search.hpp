@@ -1,0 +1,40 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#ifndef OPENCV_BEEM_BEEM_SEARCH_HPP
+#define OPENCV_BEEM_BEEM_SEARCH_HPP
+
+#include "exploitation.hpp"
+#include "weighted_sampler.hpp"
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+/** The search of Algorithm 1 over the used correspondences C: global exploration (two SIFT
+    correspondences drawn by P_in), exploitation, model quality estimation and local exploration
+    (a sample of S_best plus one correspondence of C \ S_best), until the stopping criterion of
+    Section VI or the iteration cap. */
+class BEEMSearch {
+public:
+    BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
+               const BEEMParams& params, const OutlierSupportDistribution& pom);
+    /** Returns the best model; fills the search fields of @p report. */
+    Model run(BEEMReport& report);
+
+private:
+    void bestUpdated(const Model& best);
+
+    const std::vector<SiftCorrespondence>& corr_;
+    const std::vector<double>& pin_;
+    const BEEMParams& params_;
+    const OutlierSupportDistribution& pom_;
+    SupportScorer scorer_;
+    WeightedSampler all_, best_, outside_;
+    std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
+    size_t nextOutside_ = 0;
+};
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv
+
+#endif  // OPENCV_BEEM_BEEM_SEARCH_HPP

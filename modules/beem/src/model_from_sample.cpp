@@ -1,0 +1,53 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "precomp.hpp"
+
+#include "model_from_sample.hpp"
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+namespace {
+void addCentre(const SiftCorrespondence& c, std::vector<PointPair>& out) {
+    out.emplace_back(c.x1[0], c.y1[0], c.x2[0], c.y2[0]);
+}
+void addFour(const SiftCorrespondence& c, std::vector<PointPair>& out) {
+    for (int k = 0; k < 4; k++) out.emplace_back(c.x1[k], c.y1[k], c.x2[k], c.y2[k]);
+}
+}  // namespace
+
+int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
+                    std::vector<PointPair>& buffer, Eigen::Matrix3d F[3]) {
+    buffer.clear();
+    const int size = (int)sample.size() + (extra >= 0 ? 1 : 0);
+    if (size < 2) return 0;
+    if (size < 7) {
+        for (int i : sample) addFour(corr[i], buffer);
+        if (extra >= 0) addFour(corr[extra], buffer);
+        return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F[0]);
+    }
+    if (extra >= 0) {
+        for (int i : sample) addCentre(corr[i], buffer);
+        addFour(corr[extra], buffer);
+        return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
+    }
+    for (int i : sample) addCentre(corr[i], buffer);
+    if (size == 7) return fundamental7pt(buffer.data(), F);
+    return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
+}
+
+int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
+                     std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
+    buffer.clear();
+    if (support.size() < 2) return 0;
+    if (support.size() < 8) {
+        for (int i : support) addFour(corr[i], buffer);
+        return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);
+    }
+    for (int i : support) addCentre(corr[i], buffer);
+    return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F);
+}
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv

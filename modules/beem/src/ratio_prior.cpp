@@ -1,0 +1,187 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "precomp.hpp"
+
+namespace cv {
+namespace beem {
+
+namespace {
+
+const int kGridSize = 1001;  // density table over [0, 1], step 0.001, far finer than any bandwidth
+const double kDensityFloor = 1e-6;  // keeps Bayes' rule defined where neither sample has mass
+
+void checkSample(const std::vector<float>& s, const char* name) {
+    if (s.size() < 10)
+        CV_Error_(Error::StsBadArg, ("RatioPrior: %s needs at least 10 ratios, got %d", name, (int)s.size()));
+    for (size_t i = 0; i < s.size(); i++)
+        if (!(s[i] >= 0.f && s[i] <= 1.f))
+            CV_Error_(Error::StsOutOfRange,
+                      ("RatioPrior: %s[%d] = %g is outside [0, 1]", name, (int)i, (double)s[i]));
+}
+
+// Silverman's rule of thumb, robust to heavy tails through the inter-quartile range.
+double silvermanBandwidth(const std::vector<float>& sorted) {
+    const double n = (double)sorted.size();
+    double mean = 0, var = 0;
+    for (float v : sorted) mean += v;
+    mean /= n;
+    for (float v : sorted) var += (v - mean) * (v - mean);
+    const double sd = std::sqrt(var / std::max(1.0, n - 1));
+    const double iqr = sorted[(size_t)(0.75 * (n - 1))] - sorted[(size_t)(0.25 * (n - 1))];
+    double spread = sd;
+    if (iqr > 0) spread = std::min(sd, iqr / 1.34);
+    return std::max(0.005, 0.9 * spread * std::pow(n, -0.2));
+}
+
+// Gaussian KDE tabulated on the grid: the sample is binned at the grid step and convolved with the
+// kernel, reflected at 0 and 1 so that the density does not leak out of the ratio's range.
+std::vector<float> kdeTable(const std::vector<float>& sorted) {
+    const double step = 1.0 / (kGridSize - 1);
+    std::vector<double> hist(kGridSize, 0.0);
+    for (float v : sorted) hist[(size_t)std::lround(v / step)] += 1.0;
+    const double h = silvermanBandwidth(sorted);
+    const int radius = (int)std::ceil(4 * h / step);
+    std::vector<double> kernel(radius + 1);
+    for (int k = 0; k <= radius; k++) kernel[k] = std::exp(-0.5 * (k * step / h) * (k * step / h));
+    const double norm = 1.0 / (sorted.size() * h * std::sqrt(2 * CV_PI));
+    std::vector<float> table(kGridSize);
+    for (int g = 0; g < kGridSize; g++) {
+        double sum = 0;
+        for (int k = -radius; k <= radius; k++) {
+            int j = g + k;
+            if (j < 0) j = -j;  // reflection at 0
+            if (j >= kGridSize) j = 2 * (kGridSize - 1) - j;  // reflection at 1
+            if (j < 0 || j >= kGridSize) continue;
+            sum += hist[j] * kernel[std::abs(k)];
+        }
+        table[g] = (float)(sum * norm);
+    }
+    return table;
+}
+
+double empiricalCdf(const std::vector<float>& sorted, double r) {
+    return (double)(std::upper_bound(sorted.begin(), sorted.end(), (float)r) - sorted.begin()) / sorted.size();
+}
+
+std::vector<float> readSample(const FileNode& node, const char* name) {
+    if (node.empty()) CV_Error_(Error::StsParseError, ("RatioPrior: node '%s' is missing", name));
+    std::vector<float> v;
+    node >> v;
+    return v;
+}
+
+}  // namespace
+
+RatioPrior::RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios)
+    : inliers_(inlierRatios), outliers_(outlierRatios) {
+    checkSample(inliers_, "inlierRatios");
+    checkSample(outliers_, "outlierRatios");
+    std::sort(inliers_.begin(), inliers_.end());
+    std::sort(outliers_.begin(), outliers_.end());
+    inlierTable_ = kdeTable(inliers_);
+    outlierTable_ = kdeTable(outliers_);
+}
+
+Ptr<RatioPrior> RatioPrior::load(const String& filename) {
+    FileStorage fs(filename, FileStorage::READ);
+    if (!fs.isOpened()) CV_Error_(Error::StsError, ("RatioPrior: cannot open '%s'", filename.c_str()));
+    return makePtr<RatioPrior>(readSample(fs["inlier_ratios"], "inlier_ratios"),
+                               readSample(fs["outlier_ratios"], "outlier_ratios"));
+}
+
+void RatioPrior::write(FileStorage& fs) const {
+    fs << "inlier_ratios" << inliers_;
+    fs << "outlier_ratios" << outliers_;
+}
+
+void RatioPrior::save(const String& filename) const {
+    FileStorage fs(filename, FileStorage::WRITE);
+    if (!fs.isOpened()) CV_Error_(Error::StsError, ("RatioPrior: cannot write '%s'", filename.c_str()));
+    write(fs);
+}
+
+double RatioPrior::densityFromTable(const std::vector<float>& table, double r) const {
+    if (!(r >= 0) || r > 1) return kDensityFloor;
+    const double pos = r * (kGridSize - 1);
+    const int i = std::min((int)pos, kGridSize - 2);
+    const double t = pos - i;
+    return std::max(kDensityFloor, (1 - t) * table[i] + t * table[i + 1]);
+}
+
+double RatioPrior::inlierDensity(double r, double scale) const {
+    return densityFromTable(inlierTable_, r / scale) / scale;
+}
+
+double RatioPrior::outlierDensity(double r) const { return densityFromTable(outlierTable_, r); }
+
+double RatioPrior::inlierCdf(double r, double scale) const { return empiricalCdf(inliers_, r / scale); }
+
+double RatioPrior::outlierCdf(double r) const { return empiricalCdf(outliers_, r); }
+
+double RatioPrior::inlierProbability(double r, double alpha, double scale, double ratioThreshold) const {
+    // alpha is the inlier rate among the ratios used (r <= r_thresh), so both densities are
+    // conditioned on r <= r_thresh.
+    const double inT = std::max(1e-12, inlierCdf(ratioThreshold, scale));
+    const double outT = std::max(1e-12, outlierCdf(ratioThreshold));
+    const double fin = inlierDensity(r, scale) / inT * alpha;
+    const double fout = outlierDensity(r) / outT * (1 - alpha);
+    return fin / (fin + fout);
+}
+
+InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double ratioThreshold,
+                                        int cdfPoints, bool adaptScale) const {
+    CV_Assert(cdfPoints >= 1 && ratioThreshold > 0 && ratioThreshold <= 1);
+    std::vector<float> used;
+    used.reserve(ratios.size());
+    for (float r : ratios)
+        if (r <= ratioThreshold) used.push_back(r);
+    InlierRateFit best;
+    if (used.empty()) return best;
+    std::sort(used.begin(), used.end());
+    const double outT = std::max(1e-12, outlierCdf(ratioThreshold));
+
+    auto fit = [&](double scale) {
+        InlierRateFit f;
+        f.scale = scale;
+        const double inT = inlierCdf(ratioThreshold, scale);
+        if (!(inT > 0)) {
+            f.alpha = 0;
+            f.residual = HUGE_VAL;
+            return f;
+        }
+        std::vector<double> a(cdfPoints), b(cdfPoints);
+        double ab = 0, aa = 0;
+        for (int j = 1; j <= cdfPoints; j++) {
+            const double rho = j * ratioThreshold / (cdfPoints + 1);
+            const double fo = outlierCdf(rho) / outT;
+            a[j - 1] = inlierCdf(rho, scale) / inT - fo;
+            b[j - 1] = empiricalCdf(used, rho) - fo;
+            ab += a[j - 1] * b[j - 1];
+            aa += a[j - 1] * a[j - 1];
+        }
+        f.alpha = aa > 0 ? std::min(1.0, std::max(0.0, ab / aa)) : 0;
+        double ss = 0;
+        for (int j = 0; j < cdfPoints; j++) ss += (b[j] - f.alpha * a[j]) * (b[j] - f.alpha * a[j]);
+        f.residual = std::sqrt(ss / cdfPoints);
+        return f;
+    };
+
+    best = fit(1.0);
+    if (adaptScale) {
+        // The inlier density is stretched over [1/2, 2]; a stretched fit is kept only when the
+        // learned one is off by more than the sampling noise of an empirical CDF of this many ratios
+        // (RMS about 0.3 / sqrt(n) on data drawn from the learned mixture) and the stretch removes
+        // a good part of that misfit.
+        InlierRateFit stretched = best;
+        for (int k = 0; k <= 60; k++) {
+            const double scale = std::exp(std::log(0.5) + k * (std::log(2.0) - std::log(0.5)) / 60);
+            InlierRateFit f = fit(scale);
+            if (f.residual < stretched.residual) stretched = f;
+        }
+        const double noise = 0.4 / std::sqrt((double)used.size());
+        if (best.residual > noise && stretched.residual < 0.6 * best.residual) best = stretched;
+    }
+    return best;
+}
+
+}  // namespace beem
+}  // namespace cv

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Configures and builds everything (warnings in project code are errors), then runs CTest:
+# opencv_test_beem and a short validation run of opencv_perf_beem.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${BEEM_BUILD_DIR:-build}
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBEEM_WARNINGS_AS_ERRORS=ON
+cmake --build "$build"
+ctest --test-dir "$build" --output-on-failure

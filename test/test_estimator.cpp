@@ -1,0 +1,250 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+TwoViewCase scene(int kind, double inlierRate, double degenerateShare, int n, uint64 seed) {
+    SyntheticSceneParams p;
+    p.kind = kind;
+    p.inlierRate = inlierRate;
+    p.degenerateShare = degenerateShare;
+    p.numCorrespondences = n;
+    p.seed = seed;
+    return makeSyntheticScene(p);
+}
+
+void expectValidModel(const Mat& F, const Mat& mask, const TwoViewCase& c, double threshold) {
+    ASSERT_EQ(3, F.rows);
+    ASSERT_EQ(3, F.cols);
+    ASSERT_EQ(CV_64F, F.type());
+    ASSERT_EQ((int)c.ratios.size(), mask.rows);
+    ASSERT_EQ(CV_8U, mask.type());
+    Mat w;
+    SVD::compute(F, w);
+    EXPECT_LT(w.at<double>(2), 1e-9 * w.at<double>(0)) << "rank 2";
+    const Matx33d Fm(F);
+    for (int i = 0; i < mask.rows; i++) {
+        if (!mask.at<uchar>(i)) continue;
+        EXPECT_LE(c.ratios[i], 0.8f);
+        EXPECT_LE(sampsonDistance(Fm, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)), threshold + 1e-9)
+            << "reported inlier " << i;
+    }
+}
+
+TEST(BEEM_Estimator, dominant_plane_low_inlier_rate) {
+    int successes = 0;
+    const int runs = 10;
+    for (int s = 0; s < runs; s++) {
+        const TwoViewCase c = scene(SCENE_DOMINANT_PLANE, 0.2, 0.8, 300, 100 + s);
+        BEEMParams params;
+        params.randomSeed = s;
+        BEEMReport report;
+        Mat mask;
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+        ASSERT_FALSE(F.empty()) << "seed " << s;
+        expectValidModel(F, mask, c, params.threshold);
+        successes += isSuccess(c, mask);
+        EXPECT_EQ(report.inliers, countNonZero(mask));
+        EXPECT_EQ(BEEMReport::STOP_CONVERGED, report.stopReason);
+        EXPECT_LT(report.iterations, 2000) << "samples of the order of the outliers";
+    }
+    EXPECT_GE(successes, 9);
+}
+
+TEST(BEEM_Estimator, small_region_low_inlier_rate) {
+    int successes = 0;
+    for (int s = 0; s < 10; s++) {
+        const TwoViewCase c = scene(SCENE_SMALL_REGION, 0.15, 0.7, 300, 200 + s);
+        BEEMParams params;
+        params.randomSeed = s;
+        Mat mask;
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+        ASSERT_FALSE(F.empty()) << "seed " << s;
+        expectValidModel(F, mask, c, params.threshold);
+        successes += isSuccess(c, mask);
+    }
+    EXPECT_GE(successes, 9);
+}
+
+TEST(BEEM_Estimator, deterministic_for_a_fixed_seed_and_leaves_theRNG_alone) {
+    const TwoViewCase c = scene(SCENE_DOMINANT_PLANE, 0.25, 0.7, 300, 7);
+    BEEMParams params;
+    params.randomSeed = 42;
+    const uint64 before = theRNG().state;
+    BEEMReport r1, r2;
+    Mat m1, m2;
+    Mat F1 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m1, params, r1);
+    Mat F2 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m2, params, r2);
+    EXPECT_EQ(before, theRNG().state);
+    ASSERT_FALSE(F1.empty());
+    EXPECT_EQ(0, cvtest::norm(F1, F2, NORM_INF));
+    EXPECT_EQ(0, cvtest::norm(m1, m2, NORM_INF));
+    EXPECT_EQ(r1.iterations, r2.iterations);
+    EXPECT_EQ(r1.globalExplorations, r2.globalExplorations);
+}
+
+TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
+    for (int s = 0; s < 3; s++) {
+        const TwoViewCase c = scene(SCENE_GENERAL, 0.0, 0.0, 300, 300 + s);
+        Mat mask;
+        BEEMReport report;
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, BEEMParams(), report);
+        EXPECT_TRUE(F.empty()) << "seed " << s;
+        EXPECT_FALSE(report.modelFound);
+        ASSERT_EQ(300, mask.rows);
+        EXPECT_EQ(0, countNonZero(mask));
+        EXPECT_LT(report.modelQuality, 0.99);
+    }
+}
+
+TEST(BEEM_Estimator, drop_in_overload_matches_the_params_call) {
+    const TwoViewCase c = scene(SCENE_GENERAL, 0.3, 0.0, 200, 9);
+    BEEMParams params;
+    params.threshold = 2.0;
+    params.confidence = 0.995;
+    params.maxIterations = 5000;
+    Mat m1, m2;
+    Mat F1 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m1, params);
+    Mat F2 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, 2.0, 0.995, 5000, m2);
+    ASSERT_FALSE(F1.empty());
+    EXPECT_EQ(0, cvtest::norm(F1, F2, NORM_INF));
+    EXPECT_EQ(0, cvtest::norm(m1, m2, NORM_INF));
+}
+
+TEST(BEEM_Estimator, max_iterations_is_a_hard_cap) {
+    const TwoViewCase c = scene(SCENE_GENERAL, 0.0, 0.0, 300, 11);
+    BEEMParams params;
+    params.maxIterations = 50;
+    BEEMReport report;
+    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), params, report);
+    EXPECT_LE(report.iterations, 50);
+    EXPECT_EQ(BEEMReport::STOP_MAX_ITERATIONS, report.stopReason);
+}
+
+// The correspondences a method is given: those under the ratio threshold.
+TwoViewCase usable(const TwoViewCase& c, float ratioThreshold = 0.8f) {
+    TwoViewCase u = c;
+    u.keypoints1.clear();
+    u.keypoints2.clear();
+    u.ratios.clear();
+    u.labels.clear();
+    for (size_t i = 0; i < c.ratios.size(); i++)
+        if (c.ratios[i] <= ratioThreshold) {
+            u.keypoints1.push_back(c.keypoints1[i]);
+            u.keypoints2.push_back(c.keypoints2[i]);
+            u.ratios.push_back(c.ratios[i]);
+            u.labels.push_back(c.labels[i]);
+        }
+    return u;
+}
+
+double inlierRate(const TwoViewCase& c) {
+    return (double)std::count_if(c.labels.begin(), c.labels.end(), [](int l) { return l != LABEL_OUTLIER; }) /
+           (double)c.labels.size();
+}
+
+TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
+    // A prior learned on sharp scenes, used on pairs whose inlier ratios are shifted up as a blurred,
+    // noisy pair's are. The plain CDF fit collapses alpha-hat; the priors must not go silent:
+    // with the alpha floor, P_in still ranks the true inliers well above the outliers, and the
+    // search succeeds.
+    std::vector<float> in, out;
+    for (int s = 0; s < 4; s++) {
+        SyntheticSceneParams p;
+        p.numCorrespondences = 1000;
+        p.inlierRate = 0.5;
+        p.seed = 500 + s;
+        const TwoViewCase c = makeSyntheticScene(p);
+        for (size_t i = 0; i < c.ratios.size(); i++) (c.labels[i] ? in : out).push_back(c.ratios[i]);
+    }
+    BEEMParams params;
+    params.ratioPrior = makePtr<RatioPrior>(in, out);
+    params.adaptPrior = false;
+    int successes = 0;
+    double collapse = 0, separation = 0;
+    const int runs = 6;
+    for (int s = 0; s < runs; s++) {
+        SyntheticSceneParams p;
+        p.kind = SCENE_DOMINANT_PLANE;
+        p.inlierRate = 0.3;
+        p.inlierRatioScale = 2.2;
+        p.seed = 21 + s;
+        const TwoViewCase blurred = usable(makeSyntheticScene(p));
+        BEEMReport report;
+        Mat mask;
+        Mat F = findFundamentalMatBEEM(blurred.keypoints1, blurred.keypoints2, blurred.ratios, mask, params, report);
+        collapse += report.estimatedInlierRate / inlierRate(blurred);
+        successes += !F.empty() && isSuccess(blurred, mask);
+        const double alpha = std::max(report.estimatedInlierRate, params.minPriorInlierRate);
+        double pin[2] = {0, 0}, count[2] = {0, 0};
+        for (size_t i = 0; i < blurred.ratios.size(); i++) {
+            const int inlier = blurred.labels[i] != LABEL_OUTLIER;
+            pin[inlier] += params.ratioPrior->inlierProbability(blurred.ratios[i], alpha, report.priorScale, 0.8);
+            count[inlier]++;
+        }
+        separation += (pin[1] / count[1]) / (pin[0] / count[0]);
+    }
+    EXPECT_LT(collapse / runs, 0.7) << "the case to handle: the plain fit's alpha-hat collapses";
+    EXPECT_GT(separation / runs, 2.0) << "P_in still separates inliers from outliers";
+    EXPECT_GE(successes, runs - 1);
+}
+
+// ---- bad input -------------------------------------------------------------------------------
+
+void expectThrowNaming(const std::function<void()>& f, const std::string& name) {
+    try {
+        f();
+        ADD_FAILURE() << "no exception; expected one naming " << name;
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(std::string::npos, e.msg.find(name)) << e.msg;
+    }
+}
+
+TEST(BEEM_API, bad_input_throws_naming_the_argument) {
+    std::vector<KeyPoint> k1(10, KeyPoint(Point2f(10, 10), 4.f, 0.f)), k2 = k1;
+    std::vector<float> r(10, 0.5f);
+    std::vector<KeyPoint> shorter(k2.begin(), k2.end() - 1);
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, shorter, r); }, "keypoints2");
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, std::vector<float>(9, 0.5f)); }, "ratios");
+    std::vector<float> bad = r;
+    bad[4] = std::numeric_limits<float>::quiet_NaN();
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, bad); }, "ratios[4]");
+    bad[4] = 1.5f;
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, bad); }, "ratios[4]");
+    bad[4] = -0.1f;
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, bad); }, "ratios[4]");
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, std::vector<int>(10, 0)); }, "ratios");
+    std::vector<KeyPoint> kb = k1;
+    kb[2].pt.x = std::numeric_limits<float>::infinity();
+    expectThrowNaming([&] { findFundamentalMatBEEM(kb, k2, r); }, "keypoints1[2]");
+    kb = k2;
+    kb[3].size = -1.f;
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, kb, r); }, "keypoints2[3].size");
+    BEEMParams p;
+    p.threshold = 0;
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, r, noArray(), p); }, "threshold");
+    p = BEEMParams();
+    p.confidence = 1.0;
+    expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, r, noArray(), p); }, "confidence");
+}
+
+TEST(BEEM_API, too_few_usable_correspondences_give_an_empty_Mat) {
+    std::vector<KeyPoint> k1(5, KeyPoint(Point2f(10, 10), 4.f, 0.f)), k2 = k1;
+    std::vector<double> r(5, 0.95);  // all above the ratio threshold
+    r[0] = 0.3;
+    Mat mask;
+    BEEMReport report;
+    Mat F = findFundamentalMatBEEM(k1, k2, r, mask, BEEMParams(), report);
+    EXPECT_TRUE(F.empty());
+    ASSERT_EQ(5, mask.rows);
+    EXPECT_EQ(0, countNonZero(mask));
+    EXPECT_EQ(1, report.usedCorrespondences);
+    EXPECT_EQ(BEEMReport::STOP_NONE, report.stopReason);
+    // No correspondences at all.
+    F = findFundamentalMatBEEM(std::vector<KeyPoint>(), std::vector<KeyPoint>(), std::vector<float>(), mask);
+    EXPECT_TRUE(F.empty());
+}
+
+}  // namespace
+}  // namespace opencv_test

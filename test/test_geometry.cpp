@@ -1,0 +1,167 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+// A calibrated two-view rig and its F, x2^T F x1 = 0.
+struct Rig {
+    Matx33d K = Matx33d(600, 0, 320, 0, 600, 240, 0, 0, 1);
+    Matx33d R;
+    Vec3d t;
+    Matx33d F;
+    explicit Rig(RNG& rng) {
+        Vec3d rvec(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+        Rodrigues(rvec, R);
+        t = Vec3d(rng.uniform(-1.0, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2));
+        const Matx33d tx(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0);
+        F = K.inv().t() * tx * R * K.inv();
+        F *= 1.0 / cv::norm(F);
+    }
+    void project(const Vec3d& X, Point2d& x1, Point2d& x2) const {
+        const Vec3d a = K * X, b = K * (R * X + t);
+        x1 = Point2d(a[0] / a[2], a[1] / a[2]);
+        x2 = Point2d(b[0] / b[2], b[1] / b[2]);
+    }
+};
+
+double distanceUpToScale(const Matx33d& A, const Matx33d& B) {
+    const Matx33d a = A * (1.0 / cv::norm(A)), b = B * (1.0 / cv::norm(B));
+    return std::min(cv::norm(a - b), cv::norm(a + b));
+}
+
+void makePoints(const Rig& rig, RNG& rng, int n, std::vector<Point2d>& p1, std::vector<Point2d>& p2) {
+    p1.resize(n);
+    p2.resize(n);
+    for (int i = 0; i < n; i++)
+        rig.project(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-2.0, 2.0), rng.uniform(5.0, 10.0)), p1[i], p2[i]);
+}
+
+TEST(BEEM_Solvers, eight_point_recovers_F_from_noise_free_points) {
+    RNG rng(11);
+    for (int trial = 0; trial < 20; trial++) {
+        Rig rig(rng);
+        for (int n : {8, 30}) {
+            std::vector<Point2d> p1, p2;
+            makePoints(rig, rng, n, p1, p2);
+            for (bool rank2 : {false, true}) {
+                Matx33d F;
+                ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, rank2, F));
+                EXPECT_LT(distanceUpToScale(F, rig.F), 1e-6) << "n=" << n << " rank2=" << rank2;
+                if (rank2) {
+                    EXPECT_LT(std::abs(determinant(F)), 1e-12);
+                }
+            }
+        }
+    }
+}
+
+TEST(BEEM_Solvers, eight_point_rejects_degenerate_input) {
+    std::vector<Point2d> p1(8, Point2d(10, 20)), p2(8, Point2d(30, 40));
+    Matx33d F;
+    EXPECT_EQ(0, fundamentalFromEightPoints(p1, p2, true, F));
+    p1.resize(7);
+    p2.resize(7);
+    EXPECT_EQ(0, fundamentalFromEightPoints(p1, p2, true, F));
+}
+
+TEST(BEEM_Solvers, seven_point_has_the_true_F_among_its_solutions) {
+    RNG rng(12);
+    for (int trial = 0; trial < 20; trial++) {
+        Rig rig(rng);
+        std::vector<Point2d> p1, p2;
+        makePoints(rig, rng, 7, p1, p2);
+        std::vector<Matx33d> Fs;
+        const int count = fundamentalFromSevenPoints(p1, p2, Fs);
+        ASSERT_GE(count, 1);
+        ASSERT_LE(count, 3);
+        double best = 1e9;
+        for (const Matx33d& F : Fs) {
+            best = std::min(best, distanceUpToScale(F, rig.F));
+            EXPECT_LT(std::abs(determinant(F * (1.0 / cv::norm(F)))), 1e-9);
+            for (int i = 0; i < 7; i++) EXPECT_LT(sampsonDistance(F, p1[i], p2[i]), 1e-6);
+        }
+        EXPECT_LT(best, 1e-6);
+    }
+}
+
+TEST(BEEM_Solvers, two_homographies_give_F) {
+    // Four points on each of two planes, each set mapped by its plane's homography: the 2-SIFT
+    // principle (two region matches determine F).
+    RNG rng(13);
+    for (int trial = 0; trial < 10; trial++) {
+        Rig rig(rng);
+        std::vector<Point2d> p1, p2;
+        for (int plane = 0; plane < 2; plane++) {
+            const Vec3d centre(rng.uniform(-2.0, 2.0), rng.uniform(-1.5, 1.5), rng.uniform(5.0, 9.0));
+            Vec3d nrm(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), -1);
+            nrm *= 1.0 / cv::norm(nrm);
+            Vec3d u = nrm.cross(Vec3d(1, 0, 0)), v;
+            u *= 1.0 / cv::norm(u);
+            v = nrm.cross(u);
+            for (int k = 0; k < 4; k++) {
+                const double a = k * CV_PI / 2 + 0.3;
+                Point2d x1, x2;
+                rig.project(centre + 0.1 * (std::cos(a) * u + std::sin(a) * v), x1, x2);
+                p1.push_back(x1);
+                p2.push_back(x2);
+            }
+        }
+        Matx33d F;
+        ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, false, F));
+        EXPECT_LT(distanceUpToScale(F, rig.F), 1e-5);
+    }
+}
+
+TEST(BEEM_TwoSiftPoints, layout_follows_size_and_angle) {
+    const KeyPoint k(Point2f(100, 50), 8.f, 30.f);
+    Point2d p[4];
+    twoSiftPoints(k, 2.625, p);
+    EXPECT_EQ(Point2d(100, 50), p[0]);
+    for (int j = 1; j < 4; j++) {
+        EXPECT_NEAR(21.0, cv::norm(p[j] - p[0]), 1e-9);  // l = 2.625 * 8
+        const double a = std::atan2(p[j].y - 50, p[j].x - 100) * 180 / CV_PI;
+        EXPECT_NEAR(0.0, std::remainder(a - (30 + 120 * (j - 1)), 360.0), 1e-9);
+    }
+}
+
+TEST(BEEM_TwoSiftPoints, transform_under_a_known_similarity) {
+    RNG rng(14);
+    for (int trial = 0; trial < 50; trial++) {
+        const double phi = rng.uniform(-180.0, 180.0), s = rng.uniform(0.5, 2.0);
+        const Point2d shift(rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
+        const double c = s * std::cos(phi * CV_PI / 180), sn = s * std::sin(phi * CV_PI / 180);
+        auto apply = [&](const Point2d& p) { return Point2d(c * p.x - sn * p.y + shift.x, sn * p.x + c * p.y + shift.y); };
+        const KeyPoint k(Point2f((float)rng.uniform(0.0, 640.0), (float)rng.uniform(0.0, 480.0)),
+                         (float)rng.uniform(2.0, 30.0), (float)rng.uniform(0.0, 360.0));
+        const Point2d moved = apply(Point2d(k.pt));
+        const KeyPoint k2(Point2f((float)moved.x, (float)moved.y), (float)(k.size * s), (float)(k.angle + phi));
+        Point2d a[4], b[4];
+        twoSiftPoints(k, 2.625, a);
+        twoSiftPoints(k2, 2.625, b);
+        for (int j = 0; j < 4; j++) EXPECT_LT(cv::norm(apply(a[j]) - b[j]), 1e-3 * (1 + k.size));  // float keypoints
+    }
+}
+
+TEST(BEEM_Sampson, hand_computed_distance) {
+    // Rectified pair: epipolar lines are the image rows, x2^T F x1 = y1 - y2.
+    const Matx33d F(0, 0, 0, 0, 0, -1, 0, 1, 0);
+    EXPECT_NEAR(3 / std::sqrt(2.0), sampsonDistance(F, Point2d(10, 5), Point2d(30, 8)), 1e-12);
+    EXPECT_NEAR(0.0, sampsonDistance(F, Point2d(10, 5), Point2d(-50, 5)), 1e-12);
+}
+
+TEST(BEEM_Sampson, sift_consistency_needs_all_four_points) {
+    const Matx33d F(0, 0, 0, 0, 0, -1, 0, 1, 0);
+    const KeyPoint k1(Point2f(10, 5), 4.f, 30.f);
+    // Same row, same size and angle: every point is on its epipolar line.
+    EXPECT_TRUE(isSiftConsistent(F, k1, KeyPoint(Point2f(30, 5), 4.f, 30.f), 1.5, 2.625));
+    // Centre off its line by 3 px (Sampson 2.1 > 1.5).
+    EXPECT_FALSE(isSiftConsistent(F, k1, KeyPoint(Point2f(30, 8), 4.f, 30.f), 1.5, 2.625));
+    // Centre exact but rotated by 90 degrees: the point at 150 degrees lands at 240 (Sampson 10 > 3).
+    EXPECT_FALSE(isSiftConsistent(F, k1, KeyPoint(Point2f(30, 5), 4.f, 120.f), 1.5, 2.625));
+    // A 2-degree rotation moves the extra points by < 0.4 px: within 1.5 * sqrt(2 * 2).
+    EXPECT_TRUE(isSiftConsistent(F, k1, KeyPoint(Point2f(30, 5), 4.f, 32.f), 1.5, 2.625));
+}
+
+}  // namespace
+}  // namespace opencv_test

@@ -1,0 +1,167 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+float clip01(double v) { return (float)std::min(0.999, std::max(0.001, v)); }
+
+// Inlier ratios around 0.45, outlier ratios around 0.85, as SIFT's are; stretch > 1 mimics a blurred pair.
+std::vector<float> drawRatios(RNG& rng, int n, bool inlier, double stretch = 1) {
+    std::vector<float> v(n);
+    for (int i = 0; i < n; i++)
+        v[i] = inlier ? clip01(stretch * rng.gaussian(0.12) + stretch * 0.45) : clip01(0.85 + rng.gaussian(0.07));
+    return v;
+}
+
+RatioPrior makePrior(RNG& rng) { return RatioPrior(drawRatios(rng, 3000, true), drawRatios(rng, 6000, false)); }
+
+// A mixture with a known inlier rate among the ratios below the threshold.
+std::vector<float> mixture(RNG& rng, int n, double alpha, double stretch, double threshold, double& trueAlpha) {
+    std::vector<float> in = drawRatios(rng, (int)std::lround(n * alpha), true, stretch);
+    std::vector<float> out = drawRatios(rng, n - (int)in.size(), false);
+    const auto below = [threshold](const std::vector<float>& v) {
+        return (double)std::count_if(v.begin(), v.end(), [threshold](float r) { return r <= threshold; });
+    };
+    trueAlpha = below(in) / (below(in) + below(out));
+    in.insert(in.end(), out.begin(), out.end());
+    return in;
+}
+
+TEST(BEEM_RatioPrior, kde_is_a_density) {
+    RNG rng(1);
+    const RatioPrior prior = makePrior(rng);
+    double in = 0, out = 0;
+    for (int k = 0; k < 1000; k++) {
+        in += prior.inlierDensity((k + 0.5) / 1000) / 1000;
+        out += prior.outlierDensity((k + 0.5) / 1000) / 1000;
+    }
+    EXPECT_NEAR(1.0, in, 0.01);
+    EXPECT_NEAR(1.0, out, 0.01);
+    EXPECT_GT(prior.inlierDensity(0.45), 5 * prior.inlierDensity(0.85));
+    EXPECT_GT(prior.outlierDensity(0.85), 5 * prior.outlierDensity(0.45));
+    EXPECT_NEAR(0.5, prior.inlierCdf(0.45), 0.03);
+}
+
+TEST(BEEM_RatioPrior, alpha_fit_recovers_a_known_mixture) {
+    RNG rng(2);
+    const RatioPrior prior = makePrior(rng);
+    for (double alpha : {0.1, 0.2, 0.4, 0.6}) {
+        double truth;
+        const std::vector<float> r = mixture(rng, 2000, alpha, 1.0, 0.8, truth);
+        const InlierRateFit fit = prior.fitInlierRate(r, 0.8, 20, true);
+        EXPECT_NEAR(truth, fit.alpha, 0.03) << "alpha " << alpha;
+        EXPECT_EQ(1.0, fit.scale) << "no stretch on data that fit the learned densities";
+        EXPECT_LT(fit.residual, 0.03);
+    }
+}
+
+TEST(BEEM_RatioPrior, blurred_pair_collapses_the_plain_fit_and_the_adapted_fit_recovers) {
+    RNG rng(3);
+    const RatioPrior prior = makePrior(rng);
+    double truth;
+    // Inlier ratios stretched by 1.6: a prior learned on sharp images sees them as outliers.
+    const std::vector<float> r = mixture(rng, 1000, 0.3, 1.6, 0.8, truth);
+    const InlierRateFit plain = prior.fitInlierRate(r, 0.8, 20, false);
+    const InlierRateFit adapted = prior.fitInlierRate(r, 0.8, 20, true);
+    EXPECT_LT(plain.alpha, 0.5 * truth) << "the case to handle: alpha-hat collapses";
+    EXPECT_NEAR(truth, adapted.alpha, 0.08);
+    EXPECT_GT(adapted.scale, 1.3);
+    EXPECT_LT(adapted.residual, 0.5 * plain.residual);
+    // And the adapted probabilities still single out the (shifted) inliers.
+    EXPECT_GT(prior.inlierProbability(0.6, adapted.alpha, adapted.scale, 0.8),
+              3 * prior.inlierProbability(0.78, adapted.alpha, adapted.scale, 0.8));
+}
+
+TEST(BEEM_RatioPrior, inlier_probability_is_bayes_rule) {
+    RNG rng(4);
+    const RatioPrior prior = makePrior(rng);
+    for (double r : {0.2, 0.5, 0.7}) {
+        const double a = 0.25, t = 0.8;
+        const double fin = prior.inlierDensity(r) / prior.inlierCdf(t), fout = prior.outlierDensity(r) / prior.outlierCdf(t);
+        EXPECT_NEAR(fin * a / (fin * a + fout * (1 - a)), prior.inlierProbability(r, a, 1, t), 1e-12);
+    }
+    double last = 1;
+    for (double r = 0.45; r <= 0.8; r += 0.05) {  // monotone above the inlier mode
+        const double p = prior.inlierProbability(r, 0.2, 1, 0.8);
+        EXPECT_LE(p, last + 1e-12);
+        last = p;
+    }
+    EXPECT_GT(prior.inlierProbability(0.5, 0.4, 1, 0.8), prior.inlierProbability(0.5, 0.1, 1, 0.8));
+}
+
+TEST(BEEM_RatioPrior, save_and_load_round_trip) {
+    RNG rng(5);
+    const RatioPrior prior = makePrior(rng);
+    const std::string path = cv::tempfile(".yml");
+    prior.save(path);
+    Ptr<RatioPrior> loaded = RatioPrior::load(path);
+    std::remove(path.c_str());
+    ASSERT_EQ(prior.inlierSamples().size(), loaded->inlierSamples().size());
+    EXPECT_EQ(prior.inlierDensity(0.4), loaded->inlierDensity(0.4));
+    EXPECT_EQ(prior.outlierCdf(0.7), loaded->outlierCdf(0.7));
+}
+
+TEST(BEEM_RatioPrior, bad_samples_are_rejected) {
+    std::vector<float> ok(20, 0.5f), bad = ok;
+    bad[3] = 1.5f;
+    EXPECT_THROW(RatioPrior(bad, ok), cv::Exception);
+    EXPECT_THROW(RatioPrior(ok, std::vector<float>(5, 0.5f)), cv::Exception);
+    EXPECT_THROW(RatioPrior::load("/nonexistent/prior.yml"), cv::Exception);
+}
+
+TEST(BEEM_RatioPrior, default_prior_separates_inliers_from_outliers) {
+    Ptr<RatioPrior> prior = RatioPrior::createDefault();
+    ASSERT_FALSE(prior.empty());
+    EXPECT_GE(prior->inlierSamples().size(), 500u);
+    EXPECT_GE(prior->outlierSamples().size(), 500u);
+    EXPECT_GT(prior->inlierProbability(0.4, 0.2, 1, 0.8), 0.5);
+    EXPECT_LT(prior->inlierProbability(0.79, 0.2, 1, 0.8), 0.2);
+}
+
+TEST(BEEM_OutlierSupport, cdf_and_model_quality_by_hand) {
+    const OutlierSupportDistribution pom({0.f, 0.f, 0.01f, 0.02f});
+    // One extra sample at the limit: 5 in all.
+    EXPECT_DOUBLE_EQ(0.0, pom.cdf(-0.1, 0.035));
+    EXPECT_DOUBLE_EQ(2.0 / 5, pom.cdf(0.005, 0.035));
+    EXPECT_DOUBLE_EQ(4.0 / 5, pom.cdf(0.02, 0.035));
+    EXPECT_DOUBLE_EQ(4.0 / 5, pom.cdf(0.034, 0.035));
+    EXPECT_DOUBLE_EQ(1.0, pom.cdf(0.035, 0.035));
+    // N = 102, N_best = 4: one chance supporter beyond the sample, fraction (4 - 1 - 2) / 100.
+    EXPECT_DOUBLE_EQ(std::pow(3.0 / 5, 2), modelQuality(pom, 4, 102, 2, 0.035));
+    EXPECT_DOUBLE_EQ(std::pow(3.0 / 5, 10), modelQuality(pom, 4, 102, 10, 0.035));
+    EXPECT_DOUBLE_EQ(1.0, modelQuality(pom, 7, 102, 1000, 0.035));  // 4 / 100 >= 0.035
+    EXPECT_DOUBLE_EQ(0.0, modelQuality(pom, 2, 102, 5, 0.035));     // only the sample itself
+    EXPECT_THROW(OutlierSupportDistribution({0.f, 2.f}), cv::Exception);
+}
+
+TEST(BEEM_OutlierSupport, default_distribution_is_below_the_limit) {
+    Ptr<OutlierSupportDistribution> pom = OutlierSupportDistribution::createDefault();
+    ASSERT_GE(pom->samples().size(), 1000u);
+    EXPECT_LT(pom->samples().back(), 0.035f);
+    EXPECT_GT(pom->cdf(0.0, 0.035), 0.5) << "most outlier models have no chance supporter";
+}
+
+TEST(BEEM_Termination, stops_after_N_minus_best_stable_samples) {
+    BEEMTermination t(10);
+    t.update(true, 1.0, 6);
+    EXPECT_FALSE(t.done());
+    for (int k = 0; k < 3; k++) {
+        t.update(false, 1.0, 6);
+        EXPECT_FALSE(t.done());
+    }
+    t.update(false, 1.0, 6);  // the fourth: |C| - |S_best| = 4
+    EXPECT_TRUE(t.done());
+    t.update(true, 1.0, 7);  // a new best restarts the count
+    EXPECT_FALSE(t.done());
+    EXPECT_EQ(0, t.stableSamples());
+    t.update(false, 0.9, 7);  // P_q < 1 does not count
+    t.update(false, 1.0, 7);
+    t.update(false, 1.0, 7);
+    EXPECT_FALSE(t.done());
+    t.update(false, 1.0, 7);
+    EXPECT_TRUE(t.done());
+}
+
+}  // namespace
+}  // namespace opencv_test
