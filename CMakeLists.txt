@@ -26,6 +26,8 @@ file(GLOB BEEM_SOURCES CONFIGURE_DEPENDS ${BEEM_MODULE_DIR}/src/*.cpp)
 add_library(opencv_beem SHARED ${BEEM_SOURCES})
 target_include_directories(opencv_beem PUBLIC ${BEEM_MODULE_DIR}/include ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(opencv_beem PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
+# CV_EXPORTS only marks symbols visible when CVAPI_EXPORTS is defined (an OpenCV build does it).
+target_compile_definitions(opencv_beem PRIVATE CVAPI_EXPORTS)
 target_compile_options(opencv_beem PRIVATE ${BEEM_WARNING_FLAGS})
 set_target_properties(opencv_beem PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
