@@ -29,8 +29,6 @@ target_link_libraries(opencv_beem PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
 # CV_EXPORTS only marks symbols visible when CVAPI_EXPORTS is defined (an OpenCV build does it).
 target_compile_definitions(opencv_beem PRIVATE CVAPI_EXPORTS)
 target_compile_options(opencv_beem PRIVATE ${BEEM_WARNING_FLAGS})
-# CV_EXPORTS marks the API visible only when CVAPI_EXPORTS is set, as in an OpenCV module build.
-target_compile_definitions(opencv_beem PRIVATE CVAPI_EXPORTS)
 set_target_properties(opencv_beem PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
