@@ -163,5 +163,36 @@ TEST(BEEM_Sampson, sift_consistency_needs_all_four_points) {
     EXPECT_TRUE(isSiftConsistent(F, k1, KeyPoint(Point2f(30, 5), 4.f, 32.f), 1.5, 2.625));
 }
 
+TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
+    SyntheticSceneParams p;
+    p.inlierRate = 0.4;
+    p.seed = 3;
+    const TwoViewCase c = makeSyntheticScene(p);
+    const SiftSupport support(c.keypoints1, c.keypoints2, 1.5, 2.625);
+    for (int trial = 0; trial < 5; trial++) {
+        Matx33d F = Matx33d(c.F);
+        if (trial > 0) {  // a 2-SIFT hypothesis from two inliers
+            std::vector<int> in;
+            for (size_t i = 0; i < c.labels.size(); i++)
+                if (c.labels[i]) in.push_back((int)i);
+            const int a = in[trial], b = in[in.size() - 1 - trial];
+            ASSERT_EQ(1, fundamentalFromTwoSift(c.keypoints1[a], c.keypoints2[a], c.keypoints1[b], c.keypoints2[b],
+                                                2.625, F));
+            EXPECT_TRUE(isSiftConsistent(F, c.keypoints1[a], c.keypoints2[a], 1.5, 2.625));
+        }
+        int expected = 0;
+        for (size_t i = 0; i < c.ratios.size(); i++)
+            expected += isSiftConsistent(F, c.keypoints1[i], c.keypoints2[i], 1.5, 2.625);
+        std::vector<int> members;
+        support.members(F, members);
+        EXPECT_EQ(expected, support.count(F));
+        EXPECT_EQ(expected, (int)members.size());
+        if (trial == 0) {  // the true F is supported by nearly all inliers
+            const auto inliers = std::count_if(c.labels.begin(), c.labels.end(), [](int l) { return l != 0; });
+            EXPECT_GT(expected, 0.9 * (double)inliers);
+        }
+    }
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -3,6 +3,7 @@
 
 #include "beem_search.hpp"
 #include "final_refinement.hpp"
+#include "sift_correspondences.hpp"
 
 namespace cv {
 
@@ -139,20 +140,10 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     for (size_t i = 0; i < n; i++) {
         if (!(ratios[i] <= params.ratioThreshold)) continue;
         usedIndex.push_back((int)i);
-        beem::detail::SiftCorrespondence c;
-        Point2d p1[4], p2[4];
-        beem::twoSiftPoints(keypoints1[i], params.pointOffset, p1);
-        beem::twoSiftPoints(keypoints2[i], params.pointOffset, p2);
-        for (int k = 0; k < 4; k++) {
-            c.x1[k] = p1[k].x;
-            c.y1[k] = p1[k].y;
-            c.x2[k] = p2[k].x;
-            c.y2[k] = p2[k].y;
-        }
-        // s = size / 2, the SIFT scale sigma of OpenCV's keypoints.
-        c.offThreshold2 = params.threshold * params.threshold * (0.5 * keypoints1[i].size) * (0.5 * keypoints2[i].size);
+        const beem::detail::SiftCorrespondence c =
+            beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i], params.threshold, params.pointOffset);
         corr.push_back(c);
-        centres.emplace_back(p1[0].x, p1[0].y, p2[0].x, p2[0].y);
+        centres.emplace_back(c.x1[0], c.y1[0], c.x2[0], c.y2[0]);
     }
     report.usedCorrespondences = (int)corr.size();
 

@@ -2,6 +2,8 @@
 #include "precomp.hpp"
 
 #include "fundamental_solvers.hpp"
+#include "sift_correspondences.hpp"
+#include "support_scorer.hpp"
 
 namespace cv {
 namespace beem {
@@ -30,6 +32,35 @@ bool isSiftConsistent(const Matx33d& F, const KeyPoint& k1, const KeyPoint& k2, 
         if (detail::sampsonSquared(E, p1[k].x, p1[k].y, p2[k].x, p2[k].y) > off2) return false;
     return true;
 }
+
+int fundamentalFromTwoSift(const KeyPoint& a1, const KeyPoint& a2, const KeyPoint& b1, const KeyPoint& b2,
+                           double pointOffset, Matx33d& F) {
+    std::vector<Point2d> p1(8), p2(8);
+    twoSiftPoints(a1, pointOffset, &p1[0]);
+    twoSiftPoints(a2, pointOffset, &p2[0]);
+    twoSiftPoints(b1, pointOffset, &p1[4]);
+    twoSiftPoints(b2, pointOffset, &p2[4]);
+    return fundamentalFromEightPoints(p1, p2, false, F);
+}
+
+struct SiftSupport::Impl {
+    std::vector<detail::SiftCorrespondence> corr;
+    detail::SupportScorer scorer;
+    Impl(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2, double threshold, double offset)
+        : corr(detail::makeSiftCorrespondences(k1, k2, threshold, offset)), scorer(corr, threshold) {}
+};
+
+SiftSupport::SiftSupport(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                         double threshold, double pointOffset) {
+    CV_Assert(keypoints1.size() == keypoints2.size() && threshold > 0);
+    impl_ = makePtr<Impl>(keypoints1, keypoints2, threshold, pointOffset);
+}
+
+SiftSupport::~SiftSupport() {}
+
+int SiftSupport::count(const Matx33d& F) const { return impl_->scorer.score(toEigen(F), nullptr); }
+
+void SiftSupport::members(const Matx33d& F, std::vector<int>& out) const { impl_->scorer.score(toEigen(F), &out); }
 
 }  // namespace beem
 }  // namespace cv

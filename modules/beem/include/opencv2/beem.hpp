@@ -147,5 +147,6 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
 #include "opencv2/beem/prior.hpp"
 #include "opencv2/beem/geometry.hpp"
 #include "opencv2/beem/two_view_case.hpp"
+#include "opencv2/beem/evaluation.hpp"
 
 #endif  // OPENCV_BEEM_HPP

@@ -36,6 +36,29 @@ CV_EXPORTS double sampsonDistance(const Matx33d& F, const Point2d& x1, const Poi
 CV_EXPORTS bool isSiftConsistent(const Matx33d& F, const KeyPoint& k1, const KeyPoint& k2,
                                  double threshold, double pointOffset);
 
+/** @brief The 2-SIFT-NSC hypothesis (Section IV): the normalized eight-point algorithm without
+the rank-2 constraint on the four points of each of two SIFT correspondences a and b.
+@return 1, or 0 when the eight points are degenerate. */
+CV_EXPORTS int fundamentalFromTwoSift(const KeyPoint& a1, const KeyPoint& a2, const KeyPoint& b1,
+                                      const KeyPoint& b2, double pointOffset, Matx33d& F);
+
+/** @brief The support of models over a fixed set of SIFT correspondences, as the estimator scores
+them (isSiftConsistent on every correspondence), with the four points computed once. */
+class CV_EXPORTS SiftSupport {
+public:
+    SiftSupport(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                double threshold, double pointOffset);
+    ~SiftSupport();
+    /** Number of correspondences consistent with F. */
+    int count(const Matx33d& F) const;
+    /** Indices of the correspondences consistent with F. */
+    void members(const Matx33d& F, std::vector<int>& out) const;
+
+private:
+    struct Impl;
+    Ptr<Impl> impl_;
+};
+
 //! @}
 }  // namespace beem
 }  // namespace cv

@@ -1,0 +1,93 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#ifndef OPENCV_BEEM_EVALUATION_HPP
+#define OPENCV_BEEM_EVALUATION_HPP
+
+#include <opencv2/beem/two_view_case.hpp>
+#include <opencv2/core.hpp>
+
+#include <iosfwd>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cv {
+struct BEEMReport;
+namespace beem {
+
+//! @addtogroup beem_data
+//! @{
+
+/** @brief The estimators compared on two-view cases. */
+enum EvaluatedMethod {
+    METHOD_BEEM = 0,        //!< cv::findFundamentalMatBEEM
+    METHOD_USAC_DEFAULT,    //!< cv::findFundamentalMat with cv::USAC_DEFAULT
+    METHOD_USAC_ACCURATE,   //!< ... cv::USAC_ACCURATE
+    METHOD_USAC_MAGSAC,     //!< ... cv::USAC_MAGSAC
+    METHOD_USAC_PROSAC,     //!< ... cv::USAC_PROSAC, the points sorted by increasing ratio
+    METHOD_USAC_FAST,       //!< ... cv::USAC_FAST
+    METHOD_FM_RANSAC,       //!< ... cv::FM_RANSAC
+    METHOD_FM_LMEDS,        //!< ... cv::FM_LMEDS
+    METHOD_COUNT
+};
+
+/** The name used in tables, e.g. "BEEM", "USAC_DEFAULT". */
+CV_EXPORTS std::string methodName(int method);
+/** The method of a name (as methodName), or -1. */
+CV_EXPORTS int methodFromName(const std::string& name);
+
+/** @brief One estimate: F (empty if none), the N x 1 CV_8U mask over all correspondences of the
+    case, the time of the call alone, and BEEM's report (BEEM only). */
+struct CV_EXPORTS MethodRun {
+    Mat F;
+    Mat mask;
+    double milliseconds = 0;
+    int iterations = -1;      //!< samples drawn (BEEM only; -1 otherwise)
+};
+
+/** @brief Runs one method on a case with the same settings for all: correspondences with a ratio
+    above @p ratioThreshold are withheld from every method (mask 0), @p threshold (px) and
+    @p maxIters are passed to each, confidence 0.99. @p seed seeds BEEM and cv::theRNG() (for
+    FM_RANSAC and FM_LMEDS), so that runs repeat exactly. */
+CV_EXPORTS MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
+                               double ratioThreshold = 0.8);
+
+/** @brief How good an estimate is on a labelled case. */
+struct CV_EXPORTS CaseScore {
+    bool success = false;          //!< isSuccess (and a model was returned)
+    int inliersFound = 0;          //!< labelled inliers in the mask
+    int nonDegenerateFound = 0;    //!< label-1 inliers in the mask
+    double medianInlierError = 0;  //!< median Sampson distance (px) of the labelled inliers; inf without F
+};
+
+/** Scores @p run on the labelled case @p c. */
+CV_EXPORTS CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run);
+
+/** The correspondences with ratio <= @p ratioThreshold: what the methods are given. */
+CV_EXPORTS TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold = 0.8);
+
+/** @brief Per scene set and method: success rate, mean inliers and non-degenerate inliers found,
+    median inlier error and median time; printed as one Markdown table. */
+class CV_EXPORTS EvaluationTable {
+public:
+    void add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds);
+    /** Success rate in [0, 1] of a method on a scene set; -1 if no run was added. */
+    double successRate(const std::string& sceneSet, int method) const;
+    double medianMilliseconds(const std::string& sceneSet, int method) const;
+    std::vector<std::string> sceneSets() const;
+    void print(std::ostream& out) const;
+
+private:
+    struct Cell {
+        int runs = 0, successes = 0;
+        double inliers = 0, nonDegenerate = 0;
+        std::vector<double> errors, times;
+    };
+    std::vector<std::string> order_;
+    std::map<std::string, std::map<int, Cell>> cells_;
+};
+
+//! @}
+}  // namespace beem
+}  // namespace cv
+
+#endif  // OPENCV_BEEM_EVALUATION_HPP

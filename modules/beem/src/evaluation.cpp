@@ -1,0 +1,165 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "precomp.hpp"
+
+#include <opencv2/calib3d.hpp>
+
+#include <iomanip>
+#include <limits>
+#include <numeric>
+#include <ostream>
+
+namespace cv {
+namespace beem {
+
+namespace {
+const char* const kNames[METHOD_COUNT] = {"BEEM",       "USAC_DEFAULT", "USAC_ACCURATE", "USAC_MAGSAC",
+                                          "USAC_PROSAC", "USAC_FAST",    "FM_RANSAC",     "FM_LMEDS"};
+const int kFlags[METHOD_COUNT] = {0, USAC_DEFAULT, USAC_ACCURATE, USAC_MAGSAC, USAC_PROSAC, USAC_FAST, FM_RANSAC, FM_LMEDS};
+
+double median(std::vector<double> v) {
+    if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+    const size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + m, v.end());
+    return v[m];
+}
+}  // namespace
+
+std::string methodName(int method) {
+    CV_Assert(method >= 0 && method < METHOD_COUNT);
+    return kNames[method];
+}
+
+int methodFromName(const std::string& name) {
+    for (int m = 0; m < METHOD_COUNT; m++)
+        if (name == kNames[m]) return m;
+    return -1;
+}
+
+TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold) {
+    TwoViewCase u = c;
+    u.keypoints1.clear();
+    u.keypoints2.clear();
+    u.ratios.clear();
+    u.labels.clear();
+    for (size_t i = 0; i < c.ratios.size(); i++) {
+        if (!(c.ratios[i] <= ratioThreshold)) continue;
+        u.keypoints1.push_back(c.keypoints1[i]);
+        u.keypoints2.push_back(c.keypoints2[i]);
+        u.ratios.push_back(c.ratios[i]);
+        if (!c.labels.empty()) u.labels.push_back(c.labels[i]);
+    }
+    return u;
+}
+
+MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
+                    double ratioThreshold) {
+    CV_Assert(method >= 0 && method < METHOD_COUNT);
+    const int n = (int)c.ratios.size();
+    MethodRun run;
+    run.mask = Mat::zeros(n, 1, CV_8U);
+    TickMeter tm;
+    if (method == METHOD_BEEM) {
+        BEEMParams params;
+        params.threshold = threshold;
+        params.maxIterations = maxIters;
+        params.randomSeed = seed;
+        params.ratioThreshold = ratioThreshold;
+        BEEMReport report;
+        Mat mask;
+        tm.start();
+        run.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+        tm.stop();
+        mask.copyTo(run.mask);
+        run.iterations = report.iterations;
+        run.milliseconds = tm.getTimeMilli();
+        return run;
+    }
+    std::vector<int> index;
+    for (int i = 0; i < n; i++)
+        if (c.ratios[i] <= ratioThreshold) index.push_back(i);
+    // PROSAC draws from progressively larger sets of the top-ranked correspondences.
+    if (method == METHOD_USAC_PROSAC)
+        std::stable_sort(index.begin(), index.end(), [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
+    std::vector<Point2f> p1, p2;
+    for (int i : index) {
+        p1.push_back(c.keypoints1[i].pt);
+        p2.push_back(c.keypoints2[i].pt);
+    }
+    const int minimum = method == METHOD_FM_LMEDS || method == METHOD_FM_RANSAC ? 8 : 7;
+    if ((int)p1.size() < minimum) return run;
+    theRNG().state = (uint64)(int64)seed ? (uint64)(int64)seed : 0xffffffffu;
+    Mat mask;
+    tm.start();
+    try {
+        run.F = findFundamentalMat(p1, p2, kFlags[method], threshold, 0.99, maxIters, mask);
+    } catch (const cv::Exception&) {
+        run.F.release();  // some flags throw on degenerate input instead of returning nothing
+    }
+    tm.stop();
+    run.milliseconds = tm.getTimeMilli();
+    if (run.F.rows > 3) run.F = run.F.rowRange(0, 3).clone();  // several 7-point solutions: keep the first
+    if (!run.F.empty() && !mask.empty())
+        for (size_t j = 0; j < index.size(); j++) run.mask.at<uchar>(index[j]) = mask.at<uchar>((int)j) ? 1 : 0;
+    return run;
+}
+
+CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run) {
+    CV_Assert(!c.labels.empty() && c.labels.size() == c.ratios.size());
+    CaseScore s;
+    const Mat mask = run.mask;
+    std::vector<double> errors;
+    for (size_t i = 0; i < c.labels.size(); i++) {
+        if (c.labels[i] == LABEL_OUTLIER) continue;
+        const bool found = !run.F.empty() && mask.at<uchar>((int)i) != 0;
+        s.inliersFound += found;
+        s.nonDegenerateFound += found && c.labels[i] == LABEL_INLIER;
+        if (!run.F.empty())
+            errors.push_back(sampsonDistance(Matx33d(run.F), Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)));
+    }
+    s.success = !run.F.empty() && isSuccess(c, mask);
+    s.medianInlierError = run.F.empty() || errors.empty() ? std::numeric_limits<double>::infinity() : median(errors);
+    return s;
+}
+
+void EvaluationTable::add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds) {
+    if (!cells_.count(sceneSet)) order_.push_back(sceneSet);
+    Cell& cell = cells_[sceneSet][method];
+    cell.runs++;
+    cell.successes += score.success;
+    cell.inliers += score.inliersFound;
+    cell.nonDegenerate += score.nonDegenerateFound;
+    cell.errors.push_back(score.medianInlierError);
+    cell.times.push_back(milliseconds);
+}
+
+double EvaluationTable::successRate(const std::string& sceneSet, int method) const {
+    auto s = cells_.find(sceneSet);
+    if (s == cells_.end()) return -1;
+    auto m = s->second.find(method);
+    if (m == s->second.end() || m->second.runs == 0) return -1;
+    return (double)m->second.successes / m->second.runs;
+}
+
+double EvaluationTable::medianMilliseconds(const std::string& sceneSet, int method) const {
+    auto s = cells_.find(sceneSet);
+    if (s == cells_.end() || !s->second.count(method)) return std::numeric_limits<double>::quiet_NaN();
+    return median(s->second.at(method).times);
+}
+
+std::vector<std::string> EvaluationTable::sceneSets() const { return order_; }
+
+void EvaluationTable::print(std::ostream& out) const {
+    out << "| scene set | method | runs | success | inliers | non-deg. inliers | median inlier err (px) | median ms |\n"
+        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    for (const std::string& set : order_)
+        for (const auto& entry : cells_.at(set)) {
+            const Cell& c = entry.second;
+            out << "| " << set << " | " << methodName(entry.first) << " | " << c.runs << " | " << std::fixed
+                << std::setprecision(0) << 100.0 * c.successes / c.runs << "% | " << std::setprecision(1)
+                << c.inliers / c.runs << " | " << c.nonDegenerate / c.runs << " | " << std::setprecision(2)
+                << median(c.errors) << " | " << std::setprecision(3) << median(c.times) << " |\n";
+        }
+}
+
+}  // namespace beem
+}  // namespace cv
