@@ -3,7 +3,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(beem VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
+# OpenCV 4.6 builds its modules as C++11; the standalone build uses the same standard so that
+# code that builds here also builds in-tree.
+set(CMAKE_CXX_STANDARD 11)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

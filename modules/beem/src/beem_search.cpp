@@ -7,23 +7,35 @@ namespace cv {
 namespace beem {
 namespace detail {
 
+namespace {
+// The sequential test of local hypotheses against a trusted S_best: a model that improves on
+// S_best keeps nearly all of it (here 95% of its members), a distorted one loses many (keeps
+// half); a model that would improve is wrongly rejected with probability at most 1/1000.
+const double kSprtLoss = 0.05;
+const double kSprtBadKeep = 0.5;
+const double kSprtLogA = 6.907755;  // log(1000)
+}  // namespace
+
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
                        const BEEMParams& params, const OutlierSupportDistribution& pom)
     : corr_(corr), pin_(inlierProbability), params_(params), pom_(pom), scorer_(corr, params.threshold) {}
 
-void BEEMSearch::bestUpdated(const Model& best) {
+void BEEMSearch::bestUpdated(const Model& best, RNG& rng) {
     const int n = (int)corr_.size();
-    std::vector<char> inBest(n, 0);
-    for (int i : best.support) inBest[i] = 1;
+    inBest_.assign(n, 0);
+    for (int i : best.support) inBest_[i] = 1;
     outsideByProbability_.clear();
     for (int i = 0; i < n; i++)
-        if (!inBest[i]) outsideByProbability_.push_back(i);
+        if (!inBest_[i]) outsideByProbability_.push_back(i);
     // Ties keep index order so that the search stays deterministic.
     std::stable_sort(outsideByProbability_.begin(), outsideByProbability_.end(),
                      [this](int a, int b) { return pin_[a] > pin_[b]; });
     nextOutside_ = 0;
     best_.reset(best.support, pin_);
     outside_.reset(outsideByProbability_, pin_);
+    bestInRandomOrder_ = best.support;
+    for (size_t j = 0; j + 1 < bestInRandomOrder_.size(); j++)
+        std::swap(bestInRandomOrder_[j], bestInRandomOrder_[j + rng.uniform(0, (int)(bestInRandomOrder_.size() - j))]);
 }
 
 Model BEEMSearch::run(BEEMReport& report) {
@@ -73,24 +85,38 @@ Model BEEMSearch::run(BEEMReport& report) {
 
         Eigen::Matrix3d F[3];
         const int count = modelFromSample(corr_, sample, extra, buffer, F);
+        // Local exploration is only of use when it beats S_best. Once S_best is trusted (P_q = 1),
+        // a hypothesis that loses S_best's members is recognised after a few of them by a
+        // sequential test, and only the others are scored on all of C: this keeps the
+        // |C| - |S_best| samples of the final phase from costing |C| each.
+        const bool screen = local && quality >= 1.0;
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
+            if (screen) {
+                int tested = 0;
+                const bool keeps = scorer_.keepsSupport(F[m], bestInRandomOrder_, kSprtLoss, kSprtBadKeep,
+                                                        kSprtLogA, tested);
+                report.sprtRejections += !keeps;
+                if (!keeps) continue;
+            }
             scorer_.score(F[m], &members);
-            if (m == 0 || members.size() > candidate.support.size()) {
+            if (members.size() > candidate.support.size() || candidate.support.empty()) {
                 candidate.F = F[m];
                 candidate.support.swap(members);
             }
         }
 
         bool updated = false;
+        // The bar of local exploration is S_best itself: its result is only used if it is larger.
         size_t& stateBest = local ? bestLocal : bestGlobal;
-        if (count > 0 && candidate.support.size() > stateBest) {
+        const size_t bar = local ? std::max(bestLocal, best.support.size()) : bestGlobal;
+        if (!candidate.support.empty() && candidate.support.size() > bar) {
             stateBest = candidate.support.size();
             report.exploitations++;
             exploitation.run(candidate, rng, report.iterations, params_.maxIterations);
             if (candidate.support.size() > best.support.size()) {
                 best = candidate;
-                bestUpdated(best);
+                bestUpdated(best, rng);
                 updated = true;
             }
         }

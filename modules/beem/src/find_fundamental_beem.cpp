@@ -27,6 +27,7 @@ BEEMReport::BEEMReport()
       globalExplorations(0),
       localExplorations(0),
       exploitations(0),
+      sprtRejections(0),
       estimatedInlierRate(0),
       priorScale(1),
       priorFitResidual(0),

@@ -1,10 +1,10 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "precomp.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "fundamental_solvers.hpp"
-#include "point_normalization.hpp"
+#include "normal_matrix.hpp"
 
 namespace cv {
 namespace beem {
@@ -14,24 +14,12 @@ int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]) {
     Normalization t1, t2;
     if (!computeNormalization(pairs, nullptr, 7, 0, t1) || !computeNormalization(pairs, nullptr, 7, 2, t2))
         return 0;
-    Eigen::Matrix<double, 9, 9> ata = Eigen::Matrix<double, 9, 9>::Zero();
-    for (int i = 0; i < 7; i++) {
-        const double u1 = (pairs[i][0] - t1.cx) * t1.s, v1 = (pairs[i][1] - t1.cy) * t1.s;
-        const double u2 = (pairs[i][2] - t2.cx) * t2.s, v2 = (pairs[i][3] - t2.cy) * t2.s;
-        Eigen::Matrix<double, 9, 1> a;
-        a << u2 * u1, u2 * v1, u2, v2 * u1, v2 * v1, v2, u1, v1, 1.0;
-        ata.selfadjointView<Eigen::Lower>().rankUpdate(a);
-    }
-    ata = ata.selfadjointView<Eigen::Lower>();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(ata);
-    if (eig.info() != Eigen::Success) return 0;
-    const auto& ev = eig.eigenvalues();
     // Seven points in general position leave a two-dimensional null space, no larger.
-    if (!(ev(2) > 1e-12 * ev(8))) return 0;
+    Vector9d f[2];
+    if (!nullSpace(epipolarNormalMatrix(pairs, nullptr, 7, t1, t2), 2, f)) return 0;
     Eigen::Matrix3d F1, F2;
-    const auto f1 = eig.eigenvectors().col(0), f2 = eig.eigenvectors().col(1);
-    F1 << f1(0), f1(1), f1(2), f1(3), f1(4), f1(5), f1(6), f1(7), f1(8);
-    F2 << f2(0), f2(1), f2(2), f2(3), f2(4), f2(5), f2(6), f2(7), f2(8);
+    F1 << f[0](0), f[0](1), f[0](2), f[0](3), f[0](4), f[0](5), f[0](6), f[0](7), f[0](8);
+    F2 << f[1](0), f[1](1), f[1](2), f[1](3), f[1](4), f[1](5), f[1](6), f[1](7), f[1](8);
 
     // det(F2 + x (F1 - F2)) is a cubic in x; its coefficients from four evaluations.
     const Eigen::Matrix3d D = F1 - F2;

@@ -37,7 +37,8 @@ inline bool computeNormalization(const PointPair* pairs, const double* weights, 
     double sd = 0;
     for (int i = 0; i < n; i++) {
         const double w = weights ? weights[i] : 1.0;
-        sd += w * std::hypot(pairs[i][offset] - t.cx, pairs[i][offset + 1] - t.cy);
+        const double dx = pairs[i][offset] - t.cx, dy = pairs[i][offset + 1] - t.cy;
+        sd += w * std::sqrt(dx * dx + dy * dy);
     }
     sd /= sw;
     if (!(sd > 1e-12)) return false;

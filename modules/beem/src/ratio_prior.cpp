@@ -137,7 +137,14 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
     InlierRateFit best;
     if (used.empty()) return best;
     std::sort(used.begin(), used.end());
+    // The observed and outlier CDFs at the N_R points do not depend on the inlier scale.
     const double outT = std::max(1e-12, outlierCdf(ratioThreshold));
+    std::vector<double> rho(cdfPoints), observed(cdfPoints), outlier(cdfPoints);
+    for (int j = 0; j < cdfPoints; j++) {
+        rho[j] = (j + 1) * ratioThreshold / (cdfPoints + 1);
+        observed[j] = empiricalCdf(used, rho[j]);
+        outlier[j] = outlierCdf(rho[j]) / outT;
+    }
 
     auto fit = [&](double scale) {
         InlierRateFit f;
@@ -150,13 +157,11 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
         }
         std::vector<double> a(cdfPoints), b(cdfPoints);
         double ab = 0, aa = 0;
-        for (int j = 1; j <= cdfPoints; j++) {
-            const double rho = j * ratioThreshold / (cdfPoints + 1);
-            const double fo = outlierCdf(rho) / outT;
-            a[j - 1] = inlierCdf(rho, scale) / inT - fo;
-            b[j - 1] = empiricalCdf(used, rho) - fo;
-            ab += a[j - 1] * b[j - 1];
-            aa += a[j - 1] * a[j - 1];
+        for (int j = 0; j < cdfPoints; j++) {
+            a[j] = inlierCdf(rho[j], scale) / inT - outlier[j];
+            b[j] = observed[j] - outlier[j];
+            ab += a[j] * b[j];
+            aa += a[j] * a[j];
         }
         f.alpha = aa > 0 ? std::min(1.0, std::max(0.0, ab / aa)) : 0;
         double ss = 0;

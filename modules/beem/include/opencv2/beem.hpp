@@ -96,6 +96,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int globalExplorations;     //!< global exploration samples (the paper's parenthesised count)
     CV_PROP_RW int localExplorations;      //!< local exploration samples
     CV_PROP_RW int exploitations;          //!< times the exploitation state was entered
+    CV_PROP_RW int sprtRejections;         //!< local hypotheses rejected early by the sequential test
     CV_PROP_RW double estimatedInlierRate; //!< alpha-hat from the prior fit
     CV_PROP_RW double priorScale;          //!< scale of the inlier ratio density (1 = as learned)
     CV_PROP_RW double priorFitResidual;    //!< RMS residual of the CDF fit
