@@ -190,6 +190,35 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
     EXPECT_GE(successes, runs - 1);
 }
 
+TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
+    // The screening changes the cost of the final phase, not what it finds.
+    int screened = 0, full = 0, rejections = 0;
+    for (int s = 0; s < 8; s++) {
+        const TwoViewCase c = usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
+        BEEMParams on, off;
+        off.screenLocalHypotheses = false;
+        on.randomSeed = off.randomSeed = s;
+        BEEMReport ron, roff;
+        Mat mon, moff;
+        Mat Fon = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mon, on, ron);
+        Mat Foff = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, moff, off, roff);
+        ASSERT_FALSE(Fon.empty());
+        ASSERT_FALSE(Foff.empty());
+        MethodRun a, b;
+        a.F = Fon;
+        a.mask = mon;
+        b.F = Foff;
+        b.mask = moff;
+        screened += scoreRun(c, a).inliersFound;
+        full += scoreRun(c, b).inliersFound;
+        rejections += ron.sprtRejections;
+        EXPECT_EQ(0, roff.sprtRejections);
+        EXPECT_TRUE(isSuccess(c, mon)) << "seed " << s;
+    }
+    EXPECT_GT(rejections, 0);
+    EXPECT_GE(screened, full - 2) << "labelled inliers found with and without screening";
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 void expectThrowNaming(const std::function<void()>& f, const std::string& name) {

@@ -89,7 +89,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         // a hypothesis that loses S_best's members is recognised after a few of them by a
         // sequential test, and only the others are scored on all of C: this keeps the
         // |C| - |S_best| samples of the final phase from costing |C| each.
-        const bool screen = local && quality >= 1.0;
+        const bool screen = params_.screenLocalHypotheses && local && quality >= 1.0;
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screen) {

@@ -20,7 +20,8 @@ BEEMParams::BEEMParams()
       cdfPoints(20),
       minPriorInlierRate(0.05),
       adaptPrior(true),
-      refineIterations(5) {}
+      refineIterations(5),
+      screenLocalHypotheses(true) {}
 
 BEEMReport::BEEMReport()
     : iterations(0),

@@ -6,7 +6,7 @@ namespace beem {
 
 namespace {
 
-const int kGridSize = 1001;  // density table over [0, 1], step 0.001, far finer than any bandwidth
+const int kGridSize = 501;  // density table over [0, 1], step 0.002, ten times finer than the bandwidths
 const double kDensityFloor = 1e-6;  // keeps Bayes' rule defined where neither sample has mass
 
 void checkSample(const std::vector<float>& s, const char* name) {

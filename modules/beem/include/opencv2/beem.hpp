@@ -76,6 +76,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     CV_PROP_RW bool adaptPrior;
     /** Iterations minimising the Sampson error of the final rank-2 refit. Default 5. */
     CV_PROP_RW int refineIterations;
+    /** Once P_q = 1, screen each local-exploration hypothesis with a sequential probability ratio
+        test on the members of S_best before scoring it on all correspondences. A hypothesis that
+        would enlarge S_best is rejected with probability at most 1/1000; the final phase then
+        costs O(|C|) instead of O(|C|^2). Default true. */
+    CV_PROP_RW bool screenLocalHypotheses;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
     Ptr<beem::RatioPrior> ratioPrior;
