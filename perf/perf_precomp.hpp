@@ -2,8 +2,8 @@
 #ifndef OPENCV_BEEM_PERF_PRECOMP_HPP
 #define OPENCV_BEEM_PERF_PRECOMP_HPP
 
-#include <opencv2/ts.hpp>
 #include <opencv2/beem.hpp>
+#include <opencv2/ts.hpp>
 
 namespace opencv_test {
 using namespace cv::beem;

@@ -2,14 +2,13 @@
 //
 // Fits F to a real image pair with BEEM: SIFT keypoints, ratio matching, findFundamentalMatBEEM.
 // Prints F, the inlier count and the timing, and USAC_DEFAULT on the same matches for comparison.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
 #include <opencv2/beem.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
-
-#include <cstdio>
-#include <cstdlib>
-#include <iostream>
 
 using namespace cv;
 
@@ -38,8 +37,8 @@ int main(int argc, char** argv) {
     if (p2.empty()) p2 = dataDir() + "/aloeR.jpg";
     const Mat im1 = imread(p1, IMREAD_GRAYSCALE), im2 = imread(p2, IMREAD_GRAYSCALE);
     if (im1.empty() || im2.empty()) {
-        std::fprintf(stderr, "cannot read %s or %s (run scripts/setup.sh to get the sample images)\n", p1.c_str(),
-                     p2.c_str());
+        std::fprintf(stderr, "cannot read %s or %s (run scripts/setup.sh to get the sample images)\n",
+                     p1.c_str(), p2.c_str());
         return 1;
     }
     std::vector<KeyPoint> k1, k2;
@@ -51,8 +50,8 @@ int main(int argc, char** argv) {
     sift->detectAndCompute(im2, noArray(), k2, d2);
     const beem::TwoViewCase c = beem::matchDescriptors(k1, d1, k2, d2);
     tm.stop();
-    std::printf("%s <-> %s: %zu / %zu keypoints, %zu putative matches (SIFT + matching %.1f ms)\n", p1.c_str(),
-                p2.c_str(), k1.size(), k2.size(), c.ratios.size(), tm.getTimeMilli());
+    std::printf("%s <-> %s: %zu / %zu keypoints, %zu putative matches (SIFT + matching %.1f ms)\n",
+                p1.c_str(), p2.c_str(), k1.size(), k2.size(), c.ratios.size(), tm.getTimeMilli());
 
     BEEMParams params;
     params.threshold = parser.get<double>("threshold");
@@ -71,11 +70,12 @@ int main(int argc, char** argv) {
                     report.iterations);
     } else {
         std::cout << "F =\n" << F << "\n";
-        std::printf("BEEM: %d inliers of %d used matches, %d samples (%d global, %d local, %d exploitations), "
-                    "alpha-hat %.3f, P_q %.3f, %.3f ms per call (median-free mean of %d)\n",
-                    report.inliers, report.usedCorrespondences, report.iterations, report.globalExplorations,
-                    report.localExplorations, report.exploitations, report.estimatedInlierRate, report.modelQuality,
-                    tm.getTimeMilli() / runs, runs);
+        std::printf(
+            "BEEM: %d inliers of %d used matches, %d samples (%d global, %d local, %d exploitations), "
+            "alpha-hat %.3f, P_q %.3f, %.3f ms per call (median-free mean of %d)\n",
+            report.inliers, report.usedCorrespondences, report.iterations, report.globalExplorations,
+            report.localExplorations, report.exploitations, report.estimatedInlierRate, report.modelQuality,
+            tm.getTimeMilli() / runs, runs);
     }
 
     // The same matches through USAC_DEFAULT, those under the same ratio threshold.

@@ -7,15 +7,14 @@
 //     copy of itself warped by a random homography (perspective, rotation, scale, mild noise);
 //   - P_om samples, the chance support of 2-SIFT-NSC models fitted to two wrong matches, on
 //     pairs of unrelated images (every match is wrong).
-#include <opencv2/beem.hpp>
-#include <opencv2/features2d.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <opencv2/beem.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 using namespace cv;
 
@@ -46,7 +45,8 @@ void collectRatios(const beem::TwoViewCase& c, const Matx33d& H, Size size2, std
         const Point2f p = c.keypoints1[i].pt;
         const Vec3d q = H * Vec3d(p.x, p.y, 1);
         const Point2d x(q[0] / q[2], q[1] / q[2]);
-        if (x.x < 0 || x.y < 0 || x.x >= size2.width || x.y >= size2.height) continue;  // no true match exists
+        if (x.x < 0 || x.y < 0 || x.x >= size2.width || x.y >= size2.height)
+            continue;  // no true match exists
         const double e = norm(x - Point2d(c.keypoints2[i].pt));
         if (e < 2)
             in.push_back(c.ratios[i]);
@@ -89,14 +89,16 @@ void collectOutlierSupport(const beem::TwoViewCase& c, double threshold, double 
         if (!beem::fundamentalFromEightPoints(p1, p2, false, F)) continue;
         int support = 0;
         for (int i = 0; i < n; i++)
-            if (i != a && i != b && beem::isSiftConsistent(F, c.keypoints1[i], c.keypoints2[i], threshold, offset))
+            if (i != a && i != b &&
+                beem::isSiftConsistent(F, c.keypoints1[i], c.keypoints2[i], threshold, offset))
                 support++;
         fractions.push_back((float)support / (float)(n - 2));
     }
 }
 
 std::vector<float> subsample(std::vector<float> v, size_t maxCount, RNG& rng) {
-    for (size_t i = 0; i < v.size() && i < maxCount; i++) std::swap(v[i], v[i + rng.uniform(0, (int)(v.size() - i))]);
+    for (size_t i = 0; i < v.size() && i < maxCount; i++)
+        std::swap(v[i], v[i + rng.uniform(0, (int)(v.size() - i))]);
     if (v.size() > maxCount) v.resize(maxCount);
     for (float& x : v) x = std::round(x * 10000.f) / 10000.f;
     std::sort(v.begin(), v.end());
@@ -147,7 +149,8 @@ int main(int argc, char** argv) {
                       Matx33d(H), g3.size(), in, out);
         std::printf("graf1-graf3: %zu inlier, %zu outlier ratios\n", in.size(), out.size());
     }
-    const char* images[] = {"aloeL.jpg", "left01.jpg", "right07.jpg", "box_in_scene.png", "graf1.png", "box.png"};
+    const char* images[] = {"aloeL.jpg",        "left01.jpg", "right07.jpg",
+                            "box_in_scene.png", "graf1.png",  "box.png"};
     for (const char* name : images) {
         const Mat img = load(dir, name);
         const Features f1 = detect(img);
@@ -159,17 +162,18 @@ int main(int argc, char** argv) {
             warped.convertTo(warped, CV_16S);
             Mat(warped + noise).convertTo(warped, CV_8U);
             const Features f2 = detect(warped);
-            collectRatios(beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors), H,
-                          img.size(), in, out);
+            collectRatios(beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors),
+                          H, img.size(), in, out);
         }
         std::printf("after %s: %zu inlier, %zu outlier ratios\n", name, in.size(), out.size());
     }
-    const char* unrelated[][2] = {{"box.png", "aloeL.jpg"},       {"graf1.png", "left01.jpg"},
-                                  {"aloeR.jpg", "right03.jpg"},   {"box_in_scene.png", "graf3.png"},
-                                  {"left05.jpg", "aloeL.jpg"},    {"box.png", "graf1.png"}};
+    const char* unrelated[][2] = {{"box.png", "aloeL.jpg"},     {"graf1.png", "left01.jpg"},
+                                  {"aloeR.jpg", "right03.jpg"}, {"box_in_scene.png", "graf3.png"},
+                                  {"left05.jpg", "aloeL.jpg"},  {"box.png", "graf1.png"}};
     for (auto& pair : unrelated) {
         const Features f1 = detect(load(dir, pair[0])), f2 = detect(load(dir, pair[1]));
-        const beem::TwoViewCase c = beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors);
+        const beem::TwoViewCase c =
+            beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors);
         collectOutlierSupport(c, threshold, offset, 2000, rng, pom);
         std::printf("%s vs %s: %zu matches, %zu outlier models so far\n", pair[0], pair[1], c.ratios.size(),
                     pom.size());

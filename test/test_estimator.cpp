@@ -27,7 +27,8 @@ void expectValidModel(const Mat& F, const Mat& mask, const TwoViewCase& c, doubl
     for (int i = 0; i < mask.rows; i++) {
         if (!mask.at<uchar>(i)) continue;
         EXPECT_LE(c.ratios[i], 0.8f);
-        EXPECT_LE(sampsonDistance(Fm, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)), threshold + 1e-9)
+        EXPECT_LE(sampsonDistance(Fm, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)),
+                  threshold + 1e-9)
             << "reported inlier " << i;
     }
 }
@@ -173,14 +174,16 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
         const TwoViewCase blurred = usable(makeSyntheticScene(p));
         BEEMReport report;
         Mat mask;
-        Mat F = findFundamentalMatBEEM(blurred.keypoints1, blurred.keypoints2, blurred.ratios, mask, params, report);
+        Mat F = findFundamentalMatBEEM(blurred.keypoints1, blurred.keypoints2, blurred.ratios, mask, params,
+                                       report);
         collapse += report.estimatedInlierRate / inlierRate(blurred);
         successes += !F.empty() && isSuccess(blurred, mask);
         const double alpha = std::max(report.estimatedInlierRate, params.minPriorInlierRate);
         double pin[2] = {0, 0}, count[2] = {0, 0};
         for (size_t i = 0; i < blurred.ratios.size(); i++) {
             const int inlier = blurred.labels[i] != LABEL_OUTLIER;
-            pin[inlier] += params.ratioPrior->inlierProbability(blurred.ratios[i], alpha, report.priorScale, 0.8);
+            pin[inlier] +=
+                params.ratioPrior->inlierProbability(blurred.ratios[i], alpha, report.priorScale, 0.8);
             count[inlier]++;
         }
         separation += (pin[1] / count[1]) / (pin[0] / count[0]);
@@ -194,7 +197,8 @@ TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
     // The screening changes the cost of the final phase, not what it finds.
     int screened = 0, full = 0, rejections = 0;
     for (int s = 0; s < 8; s++) {
-        const TwoViewCase c = usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
+        const TwoViewCase c =
+            usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
         BEEMParams on, off;
         off.screenLocalHypotheses = false;
         on.randomSeed = off.randomSeed = s;

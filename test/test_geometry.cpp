@@ -34,7 +34,8 @@ void makePoints(const Rig& rig, RNG& rng, int n, std::vector<Point2d>& p1, std::
     p1.resize(n);
     p2.resize(n);
     for (int i = 0; i < n; i++)
-        rig.project(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-2.0, 2.0), rng.uniform(5.0, 10.0)), p1[i], p2[i]);
+        rig.project(Vec3d(rng.uniform(-3.0, 3.0), rng.uniform(-2.0, 2.0), rng.uniform(5.0, 10.0)), p1[i],
+                    p2[i]);
 }
 
 TEST(BEEM_Solvers, eight_point_recovers_F_from_noise_free_points) {
@@ -131,15 +132,19 @@ TEST(BEEM_TwoSiftPoints, transform_under_a_known_similarity) {
         const double phi = rng.uniform(-180.0, 180.0), s = rng.uniform(0.5, 2.0);
         const Point2d shift(rng.uniform(-100.0, 100.0), rng.uniform(-100.0, 100.0));
         const double c = s * std::cos(phi * CV_PI / 180), sn = s * std::sin(phi * CV_PI / 180);
-        auto apply = [&](const Point2d& p) { return Point2d(c * p.x - sn * p.y + shift.x, sn * p.x + c * p.y + shift.y); };
+        auto apply = [&](const Point2d& p) {
+            return Point2d(c * p.x - sn * p.y + shift.x, sn * p.x + c * p.y + shift.y);
+        };
         const KeyPoint k(Point2f((float)rng.uniform(0.0, 640.0), (float)rng.uniform(0.0, 480.0)),
                          (float)rng.uniform(2.0, 30.0), (float)rng.uniform(0.0, 360.0));
         const Point2d moved = apply(Point2d(k.pt));
-        const KeyPoint k2(Point2f((float)moved.x, (float)moved.y), (float)(k.size * s), (float)(k.angle + phi));
+        const KeyPoint k2(Point2f((float)moved.x, (float)moved.y), (float)(k.size * s),
+                          (float)(k.angle + phi));
         Point2d a[4], b[4];
         twoSiftPoints(k, 2.625, a);
         twoSiftPoints(k2, 2.625, b);
-        for (int j = 0; j < 4; j++) EXPECT_LT(cv::norm(apply(a[j]) - b[j]), 1e-3 * (1 + k.size));  // float keypoints
+        for (int j = 0; j < 4; j++)
+            EXPECT_LT(cv::norm(apply(a[j]) - b[j]), 1e-3 * (1 + k.size));  // float keypoints
     }
 }
 
@@ -176,8 +181,8 @@ TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
             for (size_t i = 0; i < c.labels.size(); i++)
                 if (c.labels[i]) in.push_back((int)i);
             const int a = in[trial], b = in[in.size() - 1 - trial];
-            ASSERT_EQ(1, fundamentalFromTwoSift(c.keypoints1[a], c.keypoints2[a], c.keypoints1[b], c.keypoints2[b],
-                                                2.625, F));
+            ASSERT_EQ(1, fundamentalFromTwoSift(c.keypoints1[a], c.keypoints2[a], c.keypoints1[b],
+                                                c.keypoints2[b], 2.625, F));
             EXPECT_TRUE(isSiftConsistent(F, c.keypoints1[a], c.keypoints2[a], 1.5, 2.625));
         }
         int expected = 0;
@@ -188,7 +193,8 @@ TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
         EXPECT_EQ(expected, support.count(F));
         EXPECT_EQ(expected, (int)members.size());
         if (trial == 0) {  // the true F is supported by nearly all inliers
-            const auto inliers = std::count_if(c.labels.begin(), c.labels.end(), [](int l) { return l != 0; });
+            const auto inliers =
+                std::count_if(c.labels.begin(), c.labels.end(), [](int l) { return l != 0; });
             EXPECT_GT(expected, 0.9 * (double)inliers);
         }
     }

@@ -2,9 +2,9 @@
 #ifndef OPENCV_BEEM_TEST_PRECOMP_HPP
 #define OPENCV_BEEM_TEST_PRECOMP_HPP
 
-#include <opencv2/ts.hpp>
 #include <opencv2/beem.hpp>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/ts.hpp>
 
 namespace opencv_test {
 using namespace cv::beem;

@@ -10,14 +10,18 @@ float clip01(double v) { return (float)std::min(0.999, std::max(0.001, v)); }
 std::vector<float> drawRatios(RNG& rng, int n, bool inlier, double stretch = 1) {
     std::vector<float> v(n);
     for (int i = 0; i < n; i++)
-        v[i] = inlier ? clip01(stretch * rng.gaussian(0.12) + stretch * 0.45) : clip01(0.85 + rng.gaussian(0.07));
+        v[i] = inlier ? clip01(stretch * rng.gaussian(0.12) + stretch * 0.45)
+                      : clip01(0.85 + rng.gaussian(0.07));
     return v;
 }
 
-RatioPrior makePrior(RNG& rng) { return RatioPrior(drawRatios(rng, 3000, true), drawRatios(rng, 6000, false)); }
+RatioPrior makePrior(RNG& rng) {
+    return RatioPrior(drawRatios(rng, 3000, true), drawRatios(rng, 6000, false));
+}
 
 // A mixture with a known inlier rate among the ratios below the threshold.
-std::vector<float> mixture(RNG& rng, int n, double alpha, double stretch, double threshold, double& trueAlpha) {
+std::vector<float> mixture(RNG& rng, int n, double alpha, double stretch, double threshold,
+                           double& trueAlpha) {
     std::vector<float> in = drawRatios(rng, (int)std::lround(n * alpha), true, stretch);
     std::vector<float> out = drawRatios(rng, n - (int)in.size(), false);
     const auto below = [threshold](const std::vector<float>& v) {
@@ -78,7 +82,8 @@ TEST(BEEM_RatioPrior, inlier_probability_is_bayes_rule) {
     const RatioPrior prior = makePrior(rng);
     for (double r : {0.2, 0.5, 0.7}) {
         const double a = 0.25, t = 0.8;
-        const double fin = prior.inlierDensity(r) / prior.inlierCdf(t), fout = prior.outlierDensity(r) / prior.outlierCdf(t);
+        const double fin = prior.inlierDensity(r) / prior.inlierCdf(t),
+                     fout = prior.outlierDensity(r) / prior.outlierCdf(t);
         EXPECT_NEAR(fin * a / (fin * a + fout * (1 - a)), prior.inlierProbability(r, a, 1, t), 1e-12);
     }
     double last = 1;

@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "test_precomp.hpp"
-
 #include <opencv2/calib3d.hpp>
+
+#include "test_precomp.hpp"
 
 namespace opencv_test {
 namespace {

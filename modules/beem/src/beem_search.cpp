@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
 #include "beem_search.hpp"
+
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {
@@ -16,8 +16,9 @@ const double kSprtBadKeep = 0.5;
 const double kSprtLogA = 6.907755;  // log(1000)
 }  // namespace
 
-BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
-                       const BEEMParams& params, const OutlierSupportDistribution& pom)
+BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
+                       const std::vector<double>& inlierProbability, const BEEMParams& params,
+                       const OutlierSupportDistribution& pom)
     : corr_(corr), pin_(inlierProbability), params_(params), pom_(pom), scorer_(corr, params.threshold) {}
 
 void BEEMSearch::bestUpdated(const Model& best, RNG& rng) {
@@ -35,7 +36,8 @@ void BEEMSearch::bestUpdated(const Model& best, RNG& rng) {
     outside_.reset(outsideByProbability_, pin_);
     bestInRandomOrder_ = best.support;
     for (size_t j = 0; j + 1 < bestInRandomOrder_.size(); j++)
-        std::swap(bestInRandomOrder_[j], bestInRandomOrder_[j + rng.uniform(0, (int)(bestInRandomOrder_.size() - j))]);
+        std::swap(bestInRandomOrder_[j],
+                  bestInRandomOrder_[j + rng.uniform(0, (int)(bestInRandomOrder_.size() - j))]);
 }
 
 Model BEEMSearch::run(BEEMReport& report) {

@@ -1,20 +1,20 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
-#include <opencv2/calib3d.hpp>
-
 #include <iomanip>
 #include <limits>
 #include <numeric>
+#include <opencv2/calib3d.hpp>
 #include <ostream>
+
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {
 
 namespace {
-const char* const kNames[METHOD_COUNT] = {"BEEM",       "USAC_DEFAULT", "USAC_ACCURATE", "USAC_MAGSAC",
+const char* const kNames[METHOD_COUNT] = {"BEEM",        "USAC_DEFAULT", "USAC_ACCURATE", "USAC_MAGSAC",
                                           "USAC_PROSAC", "USAC_FAST",    "FM_RANSAC",     "FM_LMEDS"};
-const int kFlags[METHOD_COUNT] = {0, USAC_DEFAULT, USAC_ACCURATE, USAC_MAGSAC, USAC_PROSAC, USAC_FAST, FM_RANSAC, FM_LMEDS};
+const int kFlags[METHOD_COUNT] = {0,           USAC_DEFAULT, USAC_ACCURATE, USAC_MAGSAC,
+                                  USAC_PROSAC, USAC_FAST,    FM_RANSAC,     FM_LMEDS};
 
 double median(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -79,7 +79,8 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         if (c.ratios[i] <= ratioThreshold) index.push_back(i);
     // PROSAC draws from progressively larger sets of the top-ranked correspondences.
     if (method == METHOD_USAC_PROSAC)
-        std::stable_sort(index.begin(), index.end(), [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
+        std::stable_sort(index.begin(), index.end(),
+                         [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
     std::vector<Point2f> p1, p2;
     for (int i : index) {
         p1.push_back(c.keypoints1[i].pt);
@@ -99,7 +100,8 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
     run.milliseconds = tm.getTimeMilli();
     if (run.F.rows > 3) run.F = run.F.rowRange(0, 3).clone();  // several 7-point solutions: keep the first
     if (!run.F.empty() && !mask.empty())
-        for (size_t j = 0; j < index.size(); j++) run.mask.at<uchar>(index[j]) = mask.at<uchar>((int)j) ? 1 : 0;
+        for (size_t j = 0; j < index.size(); j++)
+            run.mask.at<uchar>(index[j]) = mask.at<uchar>((int)j) ? 1 : 0;
     return run;
 }
 
@@ -114,14 +116,17 @@ CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run) {
         s.inliersFound += found;
         s.nonDegenerateFound += found && c.labels[i] == LABEL_INLIER;
         if (!run.F.empty())
-            errors.push_back(sampsonDistance(Matx33d(run.F), Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)));
+            errors.push_back(
+                sampsonDistance(Matx33d(run.F), Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)));
     }
     s.success = !run.F.empty() && isSuccess(c, mask);
-    s.medianInlierError = run.F.empty() || errors.empty() ? std::numeric_limits<double>::infinity() : median(errors);
+    s.medianInlierError =
+        run.F.empty() || errors.empty() ? std::numeric_limits<double>::infinity() : median(errors);
     return s;
 }
 
-void EvaluationTable::add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds) {
+void EvaluationTable::add(const std::string& sceneSet, int method, const CaseScore& score,
+                          double milliseconds) {
     if (!cells_.count(sceneSet)) order_.push_back(sceneSet);
     Cell& cell = cells_[sceneSet][method];
     cell.runs++;
@@ -149,7 +154,8 @@ double EvaluationTable::medianMilliseconds(const std::string& sceneSet, int meth
 std::vector<std::string> EvaluationTable::sceneSets() const { return order_; }
 
 void EvaluationTable::print(std::ostream& out) const {
-    out << "| scene set | method | runs | success | inliers | non-deg. inliers | median inlier err (px) | median ms |\n"
+    out << "| scene set | method | runs | success | inliers | non-deg. inliers | median inlier err (px) | "
+           "median ms |\n"
         << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const std::string& set : order_)
         for (const auto& entry : cells_.at(set)) {

@@ -1,9 +1,9 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
 #include "final_refinement.hpp"
 
 #include <Eigen/SVD>
+
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {
@@ -20,8 +20,8 @@ void centreInliers(const std::vector<PointPair>& centres, const Eigen::Matrix3d&
     }
 }
 
-double sampsonCost(const std::vector<PointPair>& centres, const std::vector<int>& set, const Eigen::Matrix3d& F,
-                   double thr2) {
+double sampsonCost(const std::vector<PointPair>& centres, const std::vector<int>& set,
+                   const Eigen::Matrix3d& F, double thr2) {
     // Truncated at the threshold, so that a refit cannot win by pushing points out of the set.
     double cost = 0;
     for (int i : set) {
@@ -65,7 +65,8 @@ bool refineFinalModel(const std::vector<PointPair>& centres, const Eigen::Matrix
             }
             weights.push_back(w);
         }
-        return fundamental8pt(pts.data(), previous ? weights.data() : nullptr, (int)pts.size(), true, out) == 1;
+        return fundamental8pt(pts.data(), previous ? weights.data() : nullptr, (int)pts.size(), true, out) ==
+               1;
     };
 
     F = rank2(start);

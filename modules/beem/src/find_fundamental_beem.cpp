@@ -1,8 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
 #include "beem_search.hpp"
 #include "final_refinement.hpp"
+#include "precomp.hpp"
 #include "sift_correspondences.hpp"
 
 namespace cv {
@@ -45,14 +44,17 @@ void checkParams(const BEEMParams& p) {
     if (!(p.threshold > 0) || !std::isfinite(p.threshold))
         CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: threshold = %g must be > 0", p.threshold));
     if (!(p.confidence > 0 && p.confidence < 1))
-        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: confidence = %g must be in (0, 1)", p.confidence));
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: confidence = %g must be in (0, 1)", p.confidence));
     if (p.maxIterations < 1)
-        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: maxIterations = %d must be >= 1", p.maxIterations));
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: maxIterations = %d must be >= 1", p.maxIterations));
     if (!(p.ratioThreshold > 0 && p.ratioThreshold <= 1))
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: ratioThreshold = %g must be in (0, 1]", p.ratioThreshold));
     if (!(p.pointOffset > 0) || !std::isfinite(p.pointOffset))
-        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: pointOffset = %g must be > 0", p.pointOffset));
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: pointOffset = %g must be > 0", p.pointOffset));
     if (p.maxInnerSample < 8)
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: maxInnerSample = %d must be >= 8", p.maxInnerSample));
@@ -80,8 +82,8 @@ void checkKeypoints(const std::vector<KeyPoint>& k, const char* name) {
         if (!std::isfinite(p.angle))
             CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].angle is not finite", name, (int)i));
         if (!(p.size >= 0) || !std::isfinite(p.size))
-            CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].size = %g must be finite and >= 0", name,
-                                         (int)i, (double)p.size));
+            CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].size = %g must be finite and >= 0",
+                                         name, (int)i, (double)p.size));
     }
 }
 
@@ -89,11 +91,13 @@ std::vector<float> readRatios(InputArray ratios, size_t n) {
     if (ratios.empty() && n == 0) return {};
     Mat r = ratios.getMat();
     if (r.channels() != 1 || (r.depth() != CV_32F && r.depth() != CV_64F))
-        CV_Error(Error::StsUnsupportedFormat, "findFundamentalMatBEEM: ratios must be single-channel CV_32F or CV_64F");
+        CV_Error(Error::StsUnsupportedFormat,
+                 "findFundamentalMatBEEM: ratios must be single-channel CV_32F or CV_64F");
     if (r.total() != n || (r.rows != 1 && r.cols != 1))
-        CV_Error_(Error::StsUnmatchedSizes, ("findFundamentalMatBEEM: ratios must be a vector of %d values (one per "
-                                             "correspondence), got %dx%d",
-                                             (int)n, r.rows, r.cols));
+        CV_Error_(Error::StsUnmatchedSizes,
+                  ("findFundamentalMatBEEM: ratios must be a vector of %d values (one per "
+                   "correspondence), got %dx%d",
+                   (int)n, r.rows, r.cols));
     // Checked in double so that a CV_64F value just outside [0, 1] is not rounded into it.
     Mat rd;
     r.reshape(1, 1).convertTo(rd, CV_64F);
@@ -108,7 +112,8 @@ std::vector<float> readRatios(InputArray ratios, size_t n) {
     return v;
 }
 
-void writeMask(OutputArray mask, size_t n, const std::vector<int>& usedIndex, const std::vector<int>& inliers) {
+void writeMask(OutputArray mask, size_t n, const std::vector<int>& usedIndex,
+               const std::vector<int>& inliers) {
     if (!mask.needed()) return;
     mask.create((int)n, 1, CV_8U);
     Mat m = mask.getMat();
@@ -119,19 +124,22 @@ void writeMask(OutputArray mask, size_t n, const std::vector<int>& usedIndex, co
 }  // namespace
 
 Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
-                           InputArray ratiosArray, OutputArray mask, const BEEMParams& params, BEEMReport& report) {
+                           InputArray ratiosArray, OutputArray mask, const BEEMParams& params,
+                           BEEMReport& report) {
     report = BEEMReport();
     if (keypoints1.size() != keypoints2.size())
-        CV_Error_(Error::StsUnmatchedSizes, ("findFundamentalMatBEEM: keypoints1 (%d) and keypoints2 (%d) must have "
-                                             "the same size",
-                                             (int)keypoints1.size(), (int)keypoints2.size()));
+        CV_Error_(Error::StsUnmatchedSizes,
+                  ("findFundamentalMatBEEM: keypoints1 (%d) and keypoints2 (%d) must have "
+                   "the same size",
+                   (int)keypoints1.size(), (int)keypoints2.size()));
     const size_t n = keypoints1.size();
     const std::vector<float> ratios = readRatios(ratiosArray, n);
     checkKeypoints(keypoints1, "keypoints1");
     checkKeypoints(keypoints2, "keypoints2");
     checkParams(params);
 
-    const Ptr<beem::RatioPrior> prior = params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
+    const Ptr<beem::RatioPrior> prior =
+        params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
     const Ptr<beem::OutlierSupportDistribution> pom =
         params.outlierSupport ? params.outlierSupport : beem::OutlierSupportDistribution::createDefault();
 
@@ -142,15 +150,15 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     for (size_t i = 0; i < n; i++) {
         if (!(ratios[i] <= params.ratioThreshold)) continue;
         usedIndex.push_back((int)i);
-        const beem::detail::SiftCorrespondence c =
-            beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i], params.threshold, params.pointOffset);
+        const beem::detail::SiftCorrespondence c = beem::detail::makeSiftCorrespondence(
+            keypoints1[i], keypoints2[i], params.threshold, params.pointOffset);
         corr.push_back(c);
         centres.emplace_back(c.x1[0], c.y1[0], c.x2[0], c.y2[0]);
     }
     report.usedCorrespondences = (int)corr.size();
 
-    const beem::InlierRateFit fit = prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints,
-                                                         params.adaptPrior);
+    const beem::InlierRateFit fit =
+        prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
     report.estimatedInlierRate = fit.alpha;
     report.priorScale = fit.scale;
     report.priorFitResidual = fit.residual;

@@ -1,9 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
-
 #include "fundamental_solvers.hpp"
 #include "normal_matrix.hpp"
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {

@@ -19,8 +19,8 @@ using Vector9d = Eigen::Matrix<double, 9, 1>;
 /** A^T W A of the epipolar constraint rows a_i = (u2 u1, u2 v1, u2, v2 u1, v2 v1, v2, u1, v1, 1) of the
     normalized pairs. The 45 products of the lower triangle are accumulated by hand: for the 10 to
     60 rows of a sample this is several times cheaper than a general matrix product. */
-inline Matrix9d epipolarNormalMatrix(const PointPair* pairs, const double* weights, int n, const Normalization& t1,
-                                     const Normalization& t2) {
+inline Matrix9d epipolarNormalMatrix(const PointPair* pairs, const double* weights, int n,
+                                     const Normalization& t1, const Normalization& t2) {
     double acc[45] = {0};
     for (int i = 0; i < n; i++) {
         const PointPair& p = pairs[i];

@@ -20,13 +20,16 @@ Ptr<OutlierSupportDistribution> OutlierSupportDistribution::load(const String& f
         CV_Error_(Error::StsError, ("OutlierSupportDistribution: cannot open '%s'", filename.c_str()));
     FileNode node = fs["outlier_support_fractions"];
     if (node.empty())
-        CV_Error(Error::StsParseError, "OutlierSupportDistribution: node 'outlier_support_fractions' is missing");
+        CV_Error(Error::StsParseError,
+                 "OutlierSupportDistribution: node 'outlier_support_fractions' is missing");
     std::vector<float> v;
     node >> v;
     return makePtr<OutlierSupportDistribution>(v);
 }
 
-void OutlierSupportDistribution::write(FileStorage& fs) const { fs << "outlier_support_fractions" << samples_; }
+void OutlierSupportDistribution::write(FileStorage& fs) const {
+    fs << "outlier_support_fractions" << samples_;
+}
 
 void OutlierSupportDistribution::save(const String& filename) const {
     FileStorage fs(filename, FileStorage::WRITE);
@@ -40,7 +43,8 @@ double OutlierSupportDistribution::cdf(double fraction, double supportLimit) con
     if (fraction < 0) return 0.0;
     // One extra sample at the limit: beyond the largest support ever seen for an outlier model,
     // but below the limit, the model is still not certain to be an inlier model.
-    const size_t below = std::upper_bound(samples_.begin(), samples_.end(), (float)fraction) - samples_.begin();
+    const size_t below =
+        std::upper_bound(samples_.begin(), samples_.end(), (float)fraction) - samples_.begin();
     return (double)below / (double)(samples_.size() + 1);
 }
 

@@ -2,11 +2,10 @@
 #ifndef OPENCV_BEEM_PRECOMP_HPP
 #define OPENCV_BEEM_PRECOMP_HPP
 
-#include <opencv2/beem.hpp>
-#include <opencv2/core/utility.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/beem.hpp>
+#include <opencv2/core/utility.hpp>
 #include <vector>
 
 #endif  // OPENCV_BEEM_PRECOMP_HPP

@@ -48,7 +48,7 @@ std::vector<float> kdeTable(const std::vector<float>& sorted) {
         double sum = 0;
         for (int k = -radius; k <= radius; k++) {
             int j = g + k;
-            if (j < 0) j = -j;  // reflection at 0
+            if (j < 0) j = -j;                                // reflection at 0
             if (j >= kGridSize) j = 2 * (kGridSize - 1) - j;  // reflection at 1
             if (j < 0 || j >= kGridSize) continue;
             sum += hist[j] * kernel[std::abs(k)];
@@ -59,7 +59,8 @@ std::vector<float> kdeTable(const std::vector<float>& sorted) {
 }
 
 double empiricalCdf(const std::vector<float>& sorted, double r) {
-    return (double)(std::upper_bound(sorted.begin(), sorted.end(), (float)r) - sorted.begin()) / sorted.size();
+    return (double)(std::upper_bound(sorted.begin(), sorted.end(), (float)r) - sorted.begin()) /
+           sorted.size();
 }
 
 std::vector<float> readSample(const FileNode& node, const char* name) {

@@ -1,7 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
 #include "fundamental_solvers.hpp"
+#include "precomp.hpp"
 #include "sift_correspondences.hpp"
 #include "support_scorer.hpp"
 
@@ -60,7 +59,9 @@ SiftSupport::~SiftSupport() {}
 
 int SiftSupport::count(const Matx33d& F) const { return impl_->scorer.score(toEigen(F), nullptr); }
 
-void SiftSupport::members(const Matx33d& F, std::vector<int>& out) const { impl_->scorer.score(toEigen(F), &out); }
+void SiftSupport::members(const Matx33d& F, std::vector<int>& out) const {
+    impl_->scorer.score(toEigen(F), &out);
+}
 
 }  // namespace beem
 }  // namespace cv

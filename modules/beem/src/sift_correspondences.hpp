@@ -27,10 +27,11 @@ inline SiftCorrespondence makeSiftCorrespondence(const KeyPoint& k1, const KeyPo
 }
 
 inline std::vector<SiftCorrespondence> makeSiftCorrespondences(const std::vector<KeyPoint>& k1,
-                                                               const std::vector<KeyPoint>& k2, double threshold,
-                                                               double pointOffset) {
+                                                               const std::vector<KeyPoint>& k2,
+                                                               double threshold, double pointOffset) {
     std::vector<SiftCorrespondence> out(k1.size());
-    for (size_t i = 0; i < k1.size(); i++) out[i] = makeSiftCorrespondence(k1[i], k2[i], threshold, pointOffset);
+    for (size_t i = 0; i < k1.size(); i++)
+        out[i] = makeSiftCorrespondence(k1[i], k2[i], threshold, pointOffset);
     return out;
 }
 

@@ -1,9 +1,8 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
 #include "support_scorer.hpp"
 
 #include "fundamental_solvers.hpp"
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {

@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "precomp.hpp"
-
 #include "weighted_sampler.hpp"
+
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {

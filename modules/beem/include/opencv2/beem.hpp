@@ -92,25 +92,25 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_WRAP BEEMReport();
     enum StopReason {
-        STOP_NONE = 0,            //!< the search did not run (too few usable correspondences)
-        STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
-        STOP_RANSAC_BOUND = 2,    //!< the standard bound of eq. (1) for 2-SIFT samples was reached
-        STOP_MAX_ITERATIONS = 3   //!< BEEMParams::maxIterations samples were drawn
+        STOP_NONE = 0,           //!< the search did not run (too few usable correspondences)
+        STOP_CONVERGED = 1,      //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
+        STOP_RANSAC_BOUND = 2,   //!< the standard bound of eq. (1) for 2-SIFT samples was reached
+        STOP_MAX_ITERATIONS = 3  //!< BEEMParams::maxIterations samples were drawn
     };
-    CV_PROP_RW int iterations;             //!< all samples drawn
-    CV_PROP_RW int globalExplorations;     //!< global exploration samples (the paper's parenthesised count)
-    CV_PROP_RW int localExplorations;      //!< local exploration samples
-    CV_PROP_RW int exploitations;          //!< times the exploitation state was entered
-    CV_PROP_RW int sprtRejections;         //!< local hypotheses rejected early by the sequential test
-    CV_PROP_RW double estimatedInlierRate; //!< alpha-hat from the prior fit
-    CV_PROP_RW double priorScale;          //!< scale of the inlier ratio density (1 = as learned)
-    CV_PROP_RW double priorFitResidual;    //!< RMS residual of the CDF fit
-    CV_PROP_RW int usedCorrespondences;    //!< |C|: correspondences with ratio <= ratioThreshold
-    CV_PROP_RW int bestSupport;            //!< |S_best| at the end of the search (all four points)
-    CV_PROP_RW int inliers;                //!< non-zero entries of the returned mask
-    CV_PROP_RW double modelQuality;        //!< P_q of the best model when the search stopped
-    CV_PROP_RW int stopReason;             //!< a StopReason
-    CV_PROP_RW bool modelFound;            //!< false when an empty Mat was returned
+    CV_PROP_RW int iterations;              //!< all samples drawn
+    CV_PROP_RW int globalExplorations;      //!< global exploration samples (the paper's parenthesised count)
+    CV_PROP_RW int localExplorations;       //!< local exploration samples
+    CV_PROP_RW int exploitations;           //!< times the exploitation state was entered
+    CV_PROP_RW int sprtRejections;          //!< local hypotheses rejected early by the sequential test
+    CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit
+    CV_PROP_RW double priorScale;           //!< scale of the inlier ratio density (1 = as learned)
+    CV_PROP_RW double priorFitResidual;     //!< RMS residual of the CDF fit
+    CV_PROP_RW int usedCorrespondences;     //!< |C|: correspondences with ratio <= ratioThreshold
+    CV_PROP_RW int bestSupport;             //!< |S_best| at the end of the search (all four points)
+    CV_PROP_RW int inliers;                 //!< non-zero entries of the returned mask
+    CV_PROP_RW double modelQuality;         //!< P_q of the best model when the search stopped
+    CV_PROP_RW int stopReason;              //!< a StopReason
+    CV_PROP_RW bool modelFound;             //!< false when an empty Mat was returned
 };
 
 /** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
@@ -150,9 +150,9 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
 //! @}
 }  // namespace cv
 
-#include "opencv2/beem/prior.hpp"
-#include "opencv2/beem/geometry.hpp"
-#include "opencv2/beem/two_view_case.hpp"
 #include "opencv2/beem/evaluation.hpp"
+#include "opencv2/beem/geometry.hpp"
+#include "opencv2/beem/prior.hpp"
+#include "opencv2/beem/two_view_case.hpp"
 
 #endif  // OPENCV_BEEM_HPP

@@ -2,11 +2,10 @@
 #ifndef OPENCV_BEEM_EVALUATION_HPP
 #define OPENCV_BEEM_EVALUATION_HPP
 
-#include <opencv2/beem/two_view_case.hpp>
-#include <opencv2/core.hpp>
-
 #include <iosfwd>
 #include <map>
+#include <opencv2/beem/two_view_case.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -19,14 +18,14 @@ namespace beem {
 
 /** @brief The estimators compared on two-view cases. */
 enum EvaluatedMethod {
-    METHOD_BEEM = 0,        //!< cv::findFundamentalMatBEEM
-    METHOD_USAC_DEFAULT,    //!< cv::findFundamentalMat with cv::USAC_DEFAULT
-    METHOD_USAC_ACCURATE,   //!< ... cv::USAC_ACCURATE
-    METHOD_USAC_MAGSAC,     //!< ... cv::USAC_MAGSAC
-    METHOD_USAC_PROSAC,     //!< ... cv::USAC_PROSAC, the points sorted by increasing ratio
-    METHOD_USAC_FAST,       //!< ... cv::USAC_FAST
-    METHOD_FM_RANSAC,       //!< ... cv::FM_RANSAC
-    METHOD_FM_LMEDS,        //!< ... cv::FM_LMEDS
+    METHOD_BEEM = 0,       //!< cv::findFundamentalMatBEEM
+    METHOD_USAC_DEFAULT,   //!< cv::findFundamentalMat with cv::USAC_DEFAULT
+    METHOD_USAC_ACCURATE,  //!< ... cv::USAC_ACCURATE
+    METHOD_USAC_MAGSAC,    //!< ... cv::USAC_MAGSAC
+    METHOD_USAC_PROSAC,    //!< ... cv::USAC_PROSAC, the points sorted by increasing ratio
+    METHOD_USAC_FAST,      //!< ... cv::USAC_FAST
+    METHOD_FM_RANSAC,      //!< ... cv::FM_RANSAC
+    METHOD_FM_LMEDS,       //!< ... cv::FM_LMEDS
     METHOD_COUNT
 };
 
@@ -41,7 +40,7 @@ struct CV_EXPORTS MethodRun {
     Mat F;
     Mat mask;
     double milliseconds = 0;
-    int iterations = -1;      //!< samples drawn (BEEM only; -1 otherwise)
+    int iterations = -1;  //!< samples drawn (BEEM only; -1 otherwise)
 };
 
 /** @brief Runs one method on a case with the same settings for all: correspondences with a ratio

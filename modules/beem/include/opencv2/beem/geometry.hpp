@@ -19,22 +19,20 @@ CV_EXPORTS void twoSiftPoints(const KeyPoint& keypoint, double pointOffset, Poin
 @param enforceRank2 project the solution onto the rank-2 matrices (false: the 2-SIFT-NSC model)
 @return the number of solutions, 1, or 0 when the points are too few or degenerate. */
 CV_EXPORTS int fundamentalFromEightPoints(const std::vector<Point2d>& points1,
-                                          const std::vector<Point2d>& points2, bool enforceRank2,
-                                          Matx33d& F);
+                                          const std::vector<Point2d>& points2, bool enforceRank2, Matx33d& F);
 
 /** @brief Seven-point algorithm on exactly seven correspondences.
 @return the number of real solutions (1 to 3) written to @p Fs, 0 when degenerate. */
 CV_EXPORTS int fundamentalFromSevenPoints(const std::vector<Point2d>& points1,
-                                          const std::vector<Point2d>& points2,
-                                          std::vector<Matx33d>& Fs);
+                                          const std::vector<Point2d>& points2, std::vector<Matx33d>& Fs);
 
 /** @brief Sampson distance (px, not squared) of x1 <-> x2 from F, with x2^T F x1 = 0. */
 CV_EXPORTS double sampsonDistance(const Matx33d& F, const Point2d& x1, const Point2d& x2);
 
 /** @brief Whether a SIFT correspondence is consistent with F (Section IV): the centre within
 @p threshold and the three other points within threshold * sqrt(s1 * s2), s = KeyPoint::size / 2. */
-CV_EXPORTS bool isSiftConsistent(const Matx33d& F, const KeyPoint& k1, const KeyPoint& k2,
-                                 double threshold, double pointOffset);
+CV_EXPORTS bool isSiftConsistent(const Matx33d& F, const KeyPoint& k1, const KeyPoint& k2, double threshold,
+                                 double pointOffset);
 
 /** @brief The 2-SIFT-NSC hypothesis (Section IV): the normalized eight-point algorithm without
 the rank-2 constraint on the four points of each of two SIFT correspondences a and b.

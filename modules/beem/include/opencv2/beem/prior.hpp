@@ -68,7 +68,7 @@ public:
 
 private:
     double densityFromTable(const std::vector<float>& table, double r) const;
-    std::vector<float> inliers_, outliers_;  // sorted
+    std::vector<float> inliers_, outliers_;          // sorted
     std::vector<float> inlierTable_, outlierTable_;  // KDE tabulated on a fine grid over [0, 1]
 };
 
@@ -107,8 +107,8 @@ the fraction is (N_best - 1 - 2) / (N - 2).
 @param iterations I, exploration samples drawn so far
 @param supportLimit where P_om reaches 1 (BEEMParams::outlierSupportLimit)
 */
-CV_EXPORTS double modelQuality(const OutlierSupportDistribution& pom, int bestSupport,
-                               int numCorrespondences, int iterations, double supportLimit);
+CV_EXPORTS double modelQuality(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
+                               int iterations, double supportLimit);
 
 /** @brief The stopping rule of Section VI.
 

@@ -14,8 +14,8 @@ namespace beem {
 /** @brief Labels of a correspondence in a TwoViewCase. */
 enum CorrespondenceLabel {
     LABEL_OUTLIER = 0,
-    LABEL_INLIER = 1,             //!< inlier outside the degenerate configuration
-    LABEL_DEGENERATE_INLIER = 2   //!< inlier on the dominant plane or in the small region
+    LABEL_INLIER = 1,            //!< inlier outside the degenerate configuration
+    LABEL_DEGENERATE_INLIER = 2  //!< inlier on the dominant plane or in the small region
 };
 
 /** @brief One image pair's putative correspondences with the ground truth known for it
@@ -42,25 +42,25 @@ CV_EXPORTS bool isSuccess(const TwoViewCase& c, InputArray mask);
 
 /** @brief Kinds of synthetic scene, after the paper's Table I. */
 enum SceneKind {
-    SCENE_GENERAL = 0,        //!< no degeneracy: inliers spread over a 3-D volume
-    SCENE_DOMINANT_PLANE = 1, //!< a share of the inliers lie on one plane
-    SCENE_SMALL_REGION = 2,   //!< a share of the inliers lie in one small image region
-    SCENE_SEVERAL_REGIONS = 3 //!< a share of the inliers lie in three small image regions
+    SCENE_GENERAL = 0,         //!< no degeneracy: inliers spread over a 3-D volume
+    SCENE_DOMINANT_PLANE = 1,  //!< a share of the inliers lie on one plane
+    SCENE_SMALL_REGION = 2,    //!< a share of the inliers lie in one small image region
+    SCENE_SEVERAL_REGIONS = 3  //!< a share of the inliers lie in three small image regions
 };
 
 /** @brief Parameters of makeSyntheticScene; every field says its default. */
 struct CV_EXPORTS SyntheticSceneParams {
-    int numCorrespondences = 300;   //!< N, inliers and outliers together
-    double inlierRate = 0.2;        //!< fraction of inliers
-    double degenerateShare = 0.7;   //!< fraction of the inliers in the degenerate configuration
-    int kind = SCENE_DOMINANT_PLANE;//!< a SceneKind
-    Size imageSize = Size(640, 480);//!< both images
-    double focalLength = 600;       //!< px, both cameras
-    double positionNoise = 0.3;     //!< px, std. dev. of the keypoint location noise in each view
-    double scaleNoise = 0.05;       //!< relative std. dev. of the keypoint size noise
-    double angleNoise = 3;          //!< degrees, std. dev. of the keypoint angle noise
-    double inlierRatioScale = 1;    //!< > 1 shifts the inlier ratios up, as a blurred, noisy pair does
-    uint64 seed = 1;                //!< random seed; same seed, same scene
+    int numCorrespondences = 300;     //!< N, inliers and outliers together
+    double inlierRate = 0.2;          //!< fraction of inliers
+    double degenerateShare = 0.7;     //!< fraction of the inliers in the degenerate configuration
+    int kind = SCENE_DOMINANT_PLANE;  //!< a SceneKind
+    Size imageSize = Size(640, 480);  //!< both images
+    double focalLength = 600;         //!< px, both cameras
+    double positionNoise = 0.3;       //!< px, std. dev. of the keypoint location noise in each view
+    double scaleNoise = 0.05;         //!< relative std. dev. of the keypoint size noise
+    double angleNoise = 3;            //!< degrees, std. dev. of the keypoint angle noise
+    double inlierRatioScale = 1;      //!< > 1 shifts the inlier ratios up, as a blurred, noisy pair does
+    uint64 seed = 1;                  //!< random seed; same seed, same scene
 };
 
 /** @brief A synthetic two-view scene of SIFT-like correspondences.
