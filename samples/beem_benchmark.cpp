@@ -1,0 +1,345 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+//
+// The benchmark report of issue #5: BEEM against cv::findFundamentalMat's USAC and RANSAC flags on
+// a grid of synthetic scenes (N x inlier rate x degenerate share), with repeated runs. Writes a
+// Markdown report (median time and success rate of each method, the BEEM / USAC_DEFAULT time ratio,
+// the machine and the command) and a PNG plot. scripts/benchmark.sh runs it for doc/benchmark.md.
+//
+// Everything is measured in this one process, runs interleaved, so that the ratio between methods
+// is fair even when the machine is loaded: a background job slows all methods of a run alike.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <opencv2/beem.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <thread>
+
+#include "benchmark_plot.hpp"
+
+using namespace cv;
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+template <typename T>
+std::vector<T> parseList(const std::string& s, const char* option) {
+    std::vector<T> out;
+    for (const std::string& item : splitList(s)) {
+        std::istringstream is(item);
+        T v;
+        if (!(is >> v)) CV_Error_(Error::StsBadArg, ("--%s: cannot read '%s'", option, item.c_str()));
+        out.push_back(v);
+    }
+    if (out.empty()) CV_Error_(Error::StsBadArg, ("--%s: empty list", option));
+    return out;
+}
+
+std::string firstLineValue(const char* file, const std::string& key) {
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line))
+        if (line.compare(0, key.size(), key) == 0) {
+            const size_t colon = line.find(':');
+            if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
+        }
+    return "unknown";
+}
+
+std::string loadAverage() {
+    std::ifstream in("/proc/loadavg");
+    std::string one, five, fifteen;
+    if (!(in >> one >> five >> fifteen)) return "unknown";
+    return one + " / " + five + " / " + fifteen;
+}
+
+std::string utcNow() {
+    const std::time_t t = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof(buf), "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
+    return buf;
+}
+
+std::string cellName(int n, double rate, double share) {
+    std::ostringstream s;
+    s << "N=" << n << " rate=" << rate << " share=" << share;
+    return s.str();
+}
+
+// The grid value nearest to the requested one, so that --plot-n=300 works with any --sizes.
+template <typename T>
+T nearest(const std::vector<T>& values, double wanted, bool logScale) {
+    T best = values[0];
+    auto d = [&](double v) { return logScale ? std::abs(std::log(v / wanted)) : std::abs(v - wanted); };
+    for (T v : values)
+        if (d(v) < d(best)) best = v;
+    return best;
+}
+
+std::string formatMs(double ms) {
+    char buf[32];
+    if (!std::isfinite(ms)) return "n/a";
+    std::snprintf(buf, sizeof(buf), ms < 1 ? "%.3f" : ms < 100 ? "%.2f" : "%.0f", ms);
+    return buf;
+}
+
+std::string directoryOf(const std::string& path) {
+    const size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? "" : path.substr(0, slash);
+}
+
+std::string baseName(const std::string& path) {
+    const size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+Scalar methodColor(int method) {
+    // BGR, indexed by beem::EvaluatedMethod; BEEM red, the USAC family in distinct hues, RANSAC grey.
+    static const Scalar colors[beem::METHOD_COUNT] = {
+        Scalar(30, 30, 220),  Scalar(200, 110, 20), Scalar(60, 160, 40),   Scalar(0, 140, 255),
+        Scalar(170, 60, 150), Scalar(160, 160, 0),  Scalar(110, 110, 110), Scalar(40, 90, 140)};
+    return colors[method];
+}
+
+struct Grid {
+    std::vector<int> sizes, methods;
+    std::vector<double> rates, shares;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const String keys =
+        "{help h | | print this help}"
+        "{runs | 10 | scenes (seeds 1..runs) per grid cell; every method runs on each}"
+        "{sizes | 100,300,1000,3000,10000 | N, putative correspondences per scene}"
+        "{rates | 0.1,0.2,0.4,0.7 | inlier rates}"
+        "{shares | 0,0.7 | degenerate shares of the inliers (dominant plane when > 0, general scene at 0)}"
+        "{methods | BEEM,USAC_DEFAULT,USAC_ACCURATE,USAC_MAGSAC,USAC_PROSAC,FM_RANSAC | beem::methodName's}"
+        "{threshold | 1.5 | inlier threshold in px, all methods}"
+        "{max-iters | 10000 | iteration cap, all methods}"
+        "{threads | 1 | cv::setNumThreads (1: all methods on one core)}"
+        "{plot-n | 300 | N of the time-against-inlier-rate panel (nearest grid value)}"
+        "{plot-rate | 0.4 | inlier rate of the time-against-N panel (nearest grid value)}"
+        "{plot-share | 0.7 | degenerate share of both panels (nearest grid value)}"
+        "{out-md | doc/benchmark.md | Markdown report}"
+        "{out-png | doc/benchmark.png | plot}"
+        "{out-csv | | optional CSV of every cell and method}"
+        "{command | | the command to quote in the report (scripts/benchmark.sh passes its own)}";
+    CommandLineParser parser(argc, argv, keys);
+    parser.about("Times BEEM against OpenCV's USAC and RANSAC on synthetic scenes; writes a report, a plot.");
+    if (parser.has("help")) {
+        parser.printMessage();
+        return 0;
+    }
+    Grid grid;
+    const int runs = parser.get<int>("runs");
+    const double threshold = parser.get<double>("threshold");
+    const int maxIters = parser.get<int>("max-iters");
+    const int threads = parser.get<int>("threads");
+    const std::string outMd = parser.get<std::string>("out-md"), outPng = parser.get<std::string>("out-png");
+    const std::string outCsv = parser.get<std::string>("out-csv");
+    std::string command = parser.get<std::string>("command");
+    if (!parser.check()) {
+        parser.printErrors();
+        return 2;
+    }
+    try {
+        grid.sizes = parseList<int>(parser.get<std::string>("sizes"), "sizes");
+        grid.rates = parseList<double>(parser.get<std::string>("rates"), "rates");
+        grid.shares = parseList<double>(parser.get<std::string>("shares"), "shares");
+        for (const std::string& name : splitList(parser.get<std::string>("methods"))) {
+            const int m = beem::methodFromName(name);
+            if (m < 0) CV_Error_(Error::StsBadArg, ("--methods: unknown method '%s'", name.c_str()));
+            grid.methods.push_back(m);
+        }
+        if (grid.methods.empty()) CV_Error(Error::StsBadArg, "--methods: empty list");
+        if (runs < 1) CV_Error(Error::StsBadArg, "--runs must be >= 1");
+    } catch (const cv::Exception& e) {
+        std::fprintf(stderr, "%s\n", e.err.c_str());
+        return 2;
+    }
+    if (command.empty()) {
+        for (int i = 0; i < argc; i++) command += (i ? " " : "") + std::string(argv[i]);
+    }
+
+    // OpenCV's USAC runs parts of its search with parallel_for_; BEEM is single-threaded. The target
+    // is "on one core", so by default every method gets one thread.
+    setNumThreads(threads);
+    const std::string loadBefore = loadAverage();
+    const auto wallStart = std::chrono::steady_clock::now();
+
+    beem::EvaluationTable table;
+    int failedCalls = 0;  // runs that returned no model
+    for (int n : grid.sizes)
+        for (double rate : grid.rates)
+            for (double share : grid.shares) {
+                const std::string cell = cellName(n, rate, share);
+                for (int r = 0; r < runs; r++) {
+                    beem::SyntheticSceneParams p;
+                    p.numCorrespondences = n;
+                    p.inlierRate = rate;
+                    p.degenerateShare = share;
+                    p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
+                    p.seed = (uint64)r + 1;
+                    const beem::TwoViewCase c = beem::usableSubset(beem::makeSyntheticScene(p), 0.8);
+                    // Rotating the order spreads any first-call or order effect over all methods.
+                    for (size_t k = 0; k < grid.methods.size(); k++) {
+                        const int m = grid.methods[(k + (size_t)r) % grid.methods.size()];
+                        const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
+                        failedCalls += run.F.empty();
+                        table.add(cell, m, beem::scoreRun(c, run), run.milliseconds);
+                    }
+                }
+                std::fprintf(stderr, "%-32s", cell.c_str());
+                for (int m : grid.methods)
+                    std::fprintf(stderr, " %s %s ms %.0f%%", beem::methodName(m).c_str(),
+                                 formatMs(table.medianMilliseconds(cell, m)).c_str(),
+                                 100 * table.successRate(cell, m));
+                std::fprintf(stderr, "\n");
+            }
+    const double wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+
+    const auto has = [&](int m) {
+        return std::find(grid.methods.begin(), grid.methods.end(), m) != grid.methods.end();
+    };
+    const bool withRatio = has(beem::METHOD_BEEM) && has(beem::METHOD_USAC_DEFAULT);
+
+    // ---- Markdown report
+    std::ofstream md(outMd);
+    if (!md) {
+        std::fprintf(stderr, "cannot write %s\n", outMd.c_str());
+        return 1;
+    }
+    md << "# Benchmark: BEEM against OpenCV's USAC and RANSAC\n\n"
+       << "Generated " << utcNow() << " by\n\n```\n"
+       << command << "\n```\n\n"
+       << "- Machine: " << firstLineValue("/proc/cpuinfo", "model name") << ", " << getNumberOfCPUs()
+       << " logical cores (" << std::thread::hardware_concurrency() << " visible to this process); "
+       << "load average (1/5/15 min) " << loadBefore << " at the start, " << loadAverage() << " at the end\n"
+       << "- OpenCV " << getVersionString() << "; cv::setNumThreads(" << threads
+       << "), cv::getNumThreads() = " << getNumThreads()
+       << (threads == 1
+               ? ": every method on one core, the target of the comparison. BEEM is single-threaded; "
+                 "OpenCV's USAC can search in parallel (in 4.6 only with the USAC_PARALLEL flag, not "
+                 "timed here) and other OpenCV code uses parallel_for_, so one thread is set for all\n"
+               : "\n")
+#ifdef NDEBUG
+       << "- Build: optimised (NDEBUG)\n"
+#else
+       << "- Build: **not** optimised (NDEBUG undefined): the times below are not representative\n"
+#endif
+       << "- Scenes: makeSyntheticScene, a dominant plane holding the degenerate share of the inliers when "
+          "that share is > 0, a general scene otherwise; "
+       << runs << " scene" << (runs > 1 ? "s" : "") << " per cell (seeds 1.." << runs
+       << "); every method is given the same correspondences, usableSubset(scene, 0.8). The inlier rate is "
+          "that of all N putative correspondences; the ratio test removes more outliers than inliers, so the "
+          "methods see a higher rate (about 0.2 at 0.1, 0.6 at 0.4)\n"
+       << "- Settings, all methods: threshold " << threshold << " px, maxIters " << maxIters
+       << ", confidence 0.99; USAC_PROSAC gets the points sorted by ratio\n"
+       << "- Time: the estimator call alone (beem::runMethod), median over the runs (the upper one of "
+          "an even count), in ms. In each run all methods work on the same scene one after the other, "
+          "in rotated order, in this one process\n"
+       << "- BEEM / USAC_DEFAULT: median BEEM time over median USAC_DEFAULT time in the same cell\n"
+       << "- Success (the %): beem::isSuccess through beem::scoreRun on the given correspondences: the "
+          "mask holds >= 75% of the labelled inliers and >= 50% of those off the degenerate "
+          "configuration\n"
+       << "- Runs without a model: " << failedCalls << "; wall time " << std::fixed << std::setprecision(0)
+       << wallSeconds << " s\n\n";
+    md.unsetf(std::ios::floatfield);
+
+    md << "Median time in ms (success rate)\n\n| N | inlier rate | deg. share |";
+    for (int m : grid.methods) md << " " << beem::methodName(m) << " |";
+    if (withRatio) md << " BEEM / USAC_DEFAULT |";
+    md << "\n| ---: | ---: | ---: |";
+    for (size_t k = 0; k < grid.methods.size() + (withRatio ? 1 : 0); k++) md << " ---: |";
+    md << "\n";
+    std::ofstream csv;
+    if (!outCsv.empty()) {
+        csv.open(outCsv);
+        csv << "n,inlier_rate,degenerate_share,method,runs,median_ms,success_rate\n";
+    }
+    for (int n : grid.sizes)
+        for (double rate : grid.rates)
+            for (double share : grid.shares) {
+                const std::string cell = cellName(n, rate, share);
+                md << "| " << n << " | " << rate << " | " << share << " |";
+                for (int m : grid.methods) {
+                    const double ms = table.medianMilliseconds(cell, m), success = table.successRate(cell, m);
+                    md << " " << formatMs(ms) << " (" << std::lround(100 * success) << "%) |";
+                    if (csv.is_open())
+                        csv << n << "," << rate << "," << share << "," << beem::methodName(m) << "," << runs
+                            << "," << ms << "," << success << "\n";
+                }
+                if (withRatio) {
+                    const double ratio = table.medianMilliseconds(cell, beem::METHOD_BEEM) /
+                                         table.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT);
+                    char buf[32];
+                    std::snprintf(buf, sizeof(buf), "%.2f", ratio);
+                    md << " " << buf << " |";
+                }
+                md << "\n";
+            }
+
+    // ---- Plot: time against inlier rate at one N, time against N at one inlier rate.
+    const int plotN = nearest(grid.sizes, parser.get<double>("plot-n"), true);
+    const double plotRate = nearest(grid.rates, parser.get<double>("plot-rate"), false);
+    const double plotShare = nearest(grid.shares, parser.get<double>("plot-share"), false);
+    benchmark_plot::Panel byRate, bySize;
+    std::ostringstream t1, t2;
+    t1 << "time against inlier rate, N = " << plotN << ", degenerate share " << plotShare;
+    t2 << "time against N, inlier rate " << plotRate << ", degenerate share " << plotShare;
+    byRate.title = t1.str();
+    byRate.xLabel = "inlier rate (of all N, before the ratio test)";
+    byRate.xTicks = grid.rates;
+    bySize.title = t2.str();
+    bySize.xLabel = "N (putative correspondences, log scale)";
+    bySize.logX = true;
+    for (int n : grid.sizes) bySize.xTicks.push_back(n);
+    for (int m : grid.methods) {
+        benchmark_plot::Series s;
+        s.name = beem::methodName(m);
+        s.color = methodColor(m);
+        s.thickness = m == beem::METHOD_BEEM ? 3 : 2;
+        benchmark_plot::Series a = s, b = s;
+        for (double rate : grid.rates) {
+            const std::string cell = cellName(plotN, rate, plotShare);
+            a.points.emplace_back(rate, table.medianMilliseconds(cell, m));
+            a.filled.push_back(table.successRate(cell, m) >= 0.5);
+        }
+        for (int n : grid.sizes) {
+            const std::string cell = cellName(n, plotRate, plotShare);
+            b.points.emplace_back(n, table.medianMilliseconds(cell, m));
+            b.filled.push_back(table.successRate(cell, m) >= 0.5);
+        }
+        byRate.series.push_back(a);
+        bySize.series.push_back(b);
+    }
+    std::ostringstream title;
+    title << "Median time per call (ms, log scale), " << runs << " runs per point, " << getNumThreads()
+          << " thread" << (getNumThreads() > 1 ? "s" : "") << ", OpenCV " << getVersionString();
+    const Mat plot =
+        benchmark_plot::drawLogTimePlot({byRate, bySize}, title.str(), "hollow marker:\nsuccess < 50%");
+    if (!imwrite(outPng, plot)) {
+        std::fprintf(stderr, "cannot write %s\n", outPng.c_str());
+        return 1;
+    }
+    const std::string pngRef = directoryOf(outPng) == directoryOf(outMd) ? baseName(outPng) : outPng;
+    md << "\n![Median time against inlier rate and against N](" << pngRef << ")\n";
+    std::printf("wrote %s and %s (%.0f s)\n", outMd.c_str(), outPng.c_str(), wallSeconds);
+    return 0;
+}
