@@ -334,7 +334,8 @@ int main(int argc, char** argv) {
           << " thread" << (getNumThreads() > 1 ? "s" : "") << ", OpenCV " << getVersionString();
     const Mat plot =
         benchmark_plot::drawLogTimePlot({byRate, bySize}, title.str(), "hollow marker:\nsuccess < 50%");
-    if (!imwrite(outPng, plot)) {
+    // Maximum compression: the plot is committed and regenerated, and level 9 halves the file.
+    if (!imwrite(outPng, plot, {IMWRITE_PNG_COMPRESSION, 9})) {
         std::fprintf(stderr, "cannot write %s\n", outPng.c_str());
         return 1;
     }
