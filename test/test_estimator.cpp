@@ -223,6 +223,24 @@ TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
     EXPECT_GE(screened, full - 2) << "labelled inliers found with and without screening";
 }
 
+TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
+    // At N = 100 and 10% inliers the best support has 5 to 9 members, too few and too clustered for
+    // an eight-point fit on their centres: the returned model must still keep most of them.
+    double kept = 0;
+    const int runs = 10;
+    for (int s = 1; s <= runs; s++) {
+        const TwoViewCase c = usableSubset(scene(SCENE_DOMINANT_PLANE, 0.1, 0.7, 100, s));
+        BEEMReport report;
+        Mat mask;
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, BEEMParams(), report);
+        ASSERT_FALSE(F.empty()) << "seed " << s;
+        expectValidModel(F, mask, c, BEEMParams().threshold);
+        EXPECT_GE(report.inliers, 3) << "seed " << s;
+        kept += (double)report.inliers / report.bestSupport;
+    }
+    EXPECT_GE(kept / runs, 0.7);
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 void expectThrowNaming(const std::function<void()>& f, const std::string& name) {

@@ -11,24 +11,19 @@ namespace detail {
 
 namespace {
 
-void centreInliers(const std::vector<PointPair>& centres, const Eigen::Matrix3d& F, double thr2,
-                   std::vector<int>& out) {
-    out.clear();
+// Truncated at the threshold (MSAC), so that a refit cannot win by pushing points out of the set;
+// the centres within the threshold are written to @p inliers.
+double sampsonCost(const std::vector<PointPair>& centres, const Eigen::Matrix3d& F, double thr2,
+                   std::vector<int>& inliers) {
+    inliers.clear();
+    double cost = 0;
     for (int i = 0; i < (int)centres.size(); i++) {
         const PointPair& p = centres[i];
-        if (sampsonSquared(F, p[0], p[1], p[2], p[3]) <= thr2) out.push_back(i);
+        const double e = sampsonSquared(F, p[0], p[1], p[2], p[3]);
+        if (e <= thr2) inliers.push_back(i);
+        cost += std::min(thr2, e);
     }
-}
-
-double sampsonCost(const std::vector<PointPair>& centres, const std::vector<int>& set,
-                   const Eigen::Matrix3d& F, double thr2) {
-    // Truncated at the threshold, so that a refit cannot win by pushing points out of the set.
-    double cost = 0;
-    for (int i : set) {
-        const PointPair& p = centres[i];
-        cost += std::min(thr2, sampsonSquared(F, p[0], p[1], p[2], p[3]));
-    }
-    return cost + thr2 * (double)(centres.size() - set.size());
+    return cost;
 }
 
 Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
@@ -41,10 +36,13 @@ Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
 
 }  // namespace
 
-bool refineFinalModel(const std::vector<PointPair>& centres, const Eigen::Matrix3d& start,
+bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, double threshold, int iterations, Eigen::Matrix3d& F,
                       std::vector<int>& inliers) {
     const double thr2 = threshold * threshold;
+    std::vector<PointPair> centres(corr.size());
+    for (size_t i = 0; i < corr.size(); i++)
+        centres[i] << corr[i].x1[0], corr[i].y1[0], corr[i].x2[0], corr[i].y2[0];
     std::vector<PointPair> pts;
     std::vector<double> weights;
     auto fitOn = [&](const std::vector<int>& set, const Eigen::Matrix3d* previous, Eigen::Matrix3d& out) {
@@ -70,15 +68,26 @@ bool refineFinalModel(const std::vector<PointPair>& centres, const Eigen::Matrix
     };
 
     F = rank2(start);
+    double cost = sampsonCost(centres, F, thr2, inliers);
+    std::vector<int> set;
+    auto keepIfCheaper = [&](const Eigen::Matrix3d& candidate) {
+        const double c = sampsonCost(centres, candidate, thr2, set);
+        if (!(c < cost)) return;
+        F = candidate;
+        cost = c;
+        inliers.swap(set);
+    };
     Eigen::Matrix3d fitted;
-    if (support.size() >= 8 && fitOn(support, nullptr, fitted)) F = fitted;
-    centreInliers(centres, F, thr2, inliers);
-    double cost = sampsonCost(centres, inliers, F, thr2);
+    if (support.size() >= 8 && fitOn(support, nullptr, fitted)) keepIfCheaper(fitted);
+    pts.clear();
+    for (int i : support)
+        for (int k = 0; k < 4; k++)
+            pts.emplace_back(corr[i].x1[k], corr[i].y1[k], corr[i].x2[k], corr[i].y2[k]);
+    if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
         if (!fitOn(inliers, &F, fitted)) break;
-        centreInliers(centres, fitted, thr2, next);
-        const double nextCost = sampsonCost(centres, next, fitted, thr2);
+        const double nextCost = sampsonCost(centres, fitted, thr2, next);
         if (!(nextCost < cost)) break;
         F = fitted;
         cost = nextCost;

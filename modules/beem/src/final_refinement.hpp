@@ -6,16 +6,20 @@
 #include <vector>
 
 #include "fundamental_solvers.hpp"
+#include "two_sift_points.hpp"
 
 namespace cv {
 namespace beem {
 namespace detail {
 
-/** The returned model: a rank-2 normalized eight-point fit on the centres of @p support, then
+/** The returned model. Three rank-2 starts: the search's model projected to rank 2, the
+    normalized eight-point fit on the centres of @p support, and the fit on all four points of each
+    member (the only well-posed one when the support is small or clustered, as it is at low inlier
+    rates). The start with the lowest truncated Sampson cost over all centres is kept, then
     @p iterations rounds of Sampson-weighted least squares (IRLS) on the centres within
     @p threshold, the inlier set being re-evaluated after each round. Returns false when no
-    rank-2 model could be fitted. @p inliers: indices into @p centres. */
-bool refineFinalModel(const std::vector<PointPair>& centres, const Eigen::Matrix3d& start,
+    rank-2 model could be fitted. @p inliers: indices into @p corr. */
+bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, double threshold, int iterations, Eigen::Matrix3d& F,
                       std::vector<int>& inliers);
 

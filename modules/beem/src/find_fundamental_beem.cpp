@@ -146,14 +146,12 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     // C: the correspondences under the ratio threshold, with their four points and P_in.
     std::vector<int> usedIndex;
     std::vector<beem::detail::SiftCorrespondence> corr;
-    std::vector<beem::detail::PointPair> centres;
     for (size_t i = 0; i < n; i++) {
         if (!(ratios[i] <= params.ratioThreshold)) continue;
         usedIndex.push_back((int)i);
         const beem::detail::SiftCorrespondence c = beem::detail::makeSiftCorrespondence(
             keypoints1[i], keypoints2[i], params.threshold, params.pointOffset);
         corr.push_back(c);
-        centres.emplace_back(c.x1[0], c.y1[0], c.x2[0], c.y2[0]);
     }
     report.usedCorrespondences = (int)corr.size();
 
@@ -177,7 +175,7 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         const beem::detail::Model best = search.run(report);
         Eigen::Matrix3d Fe;
         if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
-            beem::detail::refineFinalModel(centres, best.F, best.support, params.threshold,
+            beem::detail::refineFinalModel(corr, best.F, best.support, params.threshold,
                                            params.refineIterations, Fe, inliers)) {
             F.create(3, 3, CV_64F);
             for (int r = 0; r < 3; r++)
