@@ -12,9 +12,10 @@ namespace cv {
 namespace beem {
 
 namespace {
-const char* const kNames[METHOD_COUNT] = {"BEEM",       "USAC_DEFAULT", "USAC_ACCURATE", "USAC_MAGSAC",
+const char* const kNames[METHOD_COUNT] = {"BEEM",        "USAC_DEFAULT", "USAC_ACCURATE", "USAC_MAGSAC",
                                           "USAC_PROSAC", "USAC_FAST",    "FM_RANSAC",     "FM_LMEDS"};
-const int kFlags[METHOD_COUNT] = {0, USAC_DEFAULT, USAC_ACCURATE, USAC_MAGSAC, USAC_PROSAC, USAC_FAST, FM_RANSAC, FM_LMEDS};
+const int kFlags[METHOD_COUNT] = {0,           USAC_DEFAULT, USAC_ACCURATE, USAC_MAGSAC,
+                                  USAC_PROSAC, USAC_FAST,    FM_RANSAC,     FM_LMEDS};
 
 double median(std::vector<double> v) {
     if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -79,7 +80,8 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         if (c.ratios[i] <= ratioThreshold) index.push_back(i);
     // PROSAC draws from progressively larger sets of the top-ranked correspondences.
     if (method == METHOD_USAC_PROSAC)
-        std::stable_sort(index.begin(), index.end(), [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
+        std::stable_sort(index.begin(), index.end(),
+                         [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
     std::vector<Point2f> p1, p2;
     for (int i : index) {
         p1.push_back(c.keypoints1[i].pt);
@@ -98,34 +100,54 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
     tm.stop();
     run.milliseconds = tm.getTimeMilli();
     if (run.F.rows > 3) run.F = run.F.rowRange(0, 3).clone();  // several 7-point solutions: keep the first
-    if (!run.F.empty() && !mask.empty())
-        for (size_t j = 0; j < index.size(); j++) run.mask.at<uchar>(index[j]) = mask.at<uchar>((int)j) ? 1 : 0;
+    if (run.F.empty()) return run;
+    if (method == METHOD_FM_LMEDS) {
+        // LMedS ignores the threshold; see runMethod's documentation.
+        const Matx33d F(run.F);
+        for (int i : index) {
+            const double d = sampsonDistance(F, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt));
+            run.mask.at<uchar>(i) = d <= threshold ? 1 : 0;
+        }
+    } else if (!mask.empty()) {
+        for (size_t j = 0; j < index.size(); j++)
+            run.mask.at<uchar>(index[j]) = mask.at<uchar>((int)j) ? 1 : 0;
+    }
     return run;
 }
 
 CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run) {
     CV_Assert(!c.labels.empty() && c.labels.size() == c.ratios.size());
+    // A run without a model may come without a mask; one with a model has one entry per correspondence.
+    CV_Assert(run.mask.empty() ? run.F.empty() : run.mask.total() == c.labels.size());
     CaseScore s;
     const Mat mask = run.mask;
+    if (!run.F.empty()) s.accepted = countNonZero(mask);
+    int labelledInliers = 0;
     std::vector<double> errors;
     for (size_t i = 0; i < c.labels.size(); i++) {
         if (c.labels[i] == LABEL_OUTLIER) continue;
+        labelledInliers++;
         const bool found = !run.F.empty() && mask.at<uchar>((int)i) != 0;
         s.inliersFound += found;
         s.nonDegenerateFound += found && c.labels[i] == LABEL_INLIER;
         if (!run.F.empty())
-            errors.push_back(sampsonDistance(Matx33d(run.F), Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)));
+            errors.push_back(
+                sampsonDistance(Matx33d(run.F), Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)));
     }
-    s.success = !run.F.empty() && isSuccess(c, mask);
-    s.medianInlierError = run.F.empty() || errors.empty() ? std::numeric_limits<double>::infinity() : median(errors);
+    // isSuccess holds trivially without labelled inliers, where any F is wrong.
+    s.success = labelledInliers == 0 ? run.F.empty() : !run.F.empty() && isSuccess(c, mask);
+    s.medianInlierError =
+        run.F.empty() || errors.empty() ? std::numeric_limits<double>::infinity() : median(errors);
     return s;
 }
 
-void EvaluationTable::add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds) {
+void EvaluationTable::add(const std::string& sceneSet, int method, const CaseScore& score,
+                          double milliseconds) {
     if (!cells_.count(sceneSet)) order_.push_back(sceneSet);
     Cell& cell = cells_[sceneSet][method];
     cell.runs++;
     cell.successes += score.success;
+    cell.accepted += score.accepted;
     cell.inliers += score.inliersFound;
     cell.nonDegenerate += score.nonDegenerateFound;
     cell.errors.push_back(score.medianInlierError);
@@ -149,16 +171,24 @@ double EvaluationTable::medianMilliseconds(const std::string& sceneSet, int meth
 std::vector<std::string> EvaluationTable::sceneSets() const { return order_; }
 
 void EvaluationTable::print(std::ostream& out) const {
-    out << "| scene set | method | runs | success | inliers | non-deg. inliers | median inlier err (px) | median ms |\n"
-        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    // The caller's stream keeps its own number format.
+    const std::ios_base::fmtflags flags = out.flags();
+    const std::streamsize precision = out.precision();
+    out << "| scene set | method | runs | success | accepted | inliers | non-deg. inliers | median inlier "
+           "err (px) "
+           "| median ms |\n"
+        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const std::string& set : order_)
         for (const auto& entry : cells_.at(set)) {
             const Cell& c = entry.second;
             out << "| " << set << " | " << methodName(entry.first) << " | " << c.runs << " | " << std::fixed
                 << std::setprecision(0) << 100.0 * c.successes / c.runs << "% | " << std::setprecision(1)
-                << c.inliers / c.runs << " | " << c.nonDegenerate / c.runs << " | " << std::setprecision(2)
-                << median(c.errors) << " | " << std::setprecision(3) << median(c.times) << " |\n";
+                << c.accepted / c.runs << " | " << c.inliers / c.runs << " | " << c.nonDegenerate / c.runs
+                << " | " << std::setprecision(2) << median(c.errors) << " | " << std::setprecision(3)
+                << median(c.times) << " |\n";
         }
+    out.flags(flags);
+    out.precision(precision);
 }
 
 }  // namespace beem

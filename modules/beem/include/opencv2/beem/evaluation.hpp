@@ -47,13 +47,21 @@ struct CV_EXPORTS MethodRun {
 /** @brief Runs one method on a case with the same settings for all: correspondences with a ratio
     above @p ratioThreshold are withheld from every method (mask 0), @p threshold (px) and
     @p maxIters are passed to each, confidence 0.99. @p seed seeds BEEM and cv::theRNG() (for
-    FM_RANSAC and FM_LMEDS), so that runs repeat exactly. */
+    FM_RANSAC and FM_LMEDS), so that runs repeat exactly. The USAC flags seed their own generator
+    with a fixed state: their runs repeat whatever the seed.
+
+    FM_LMEDS has no threshold: its own mask keeps every point under a multiple of the median error,
+    which is most of the points once more than half are outliers. Its mask here is therefore the
+    consensus set of its F at @p threshold (Sampson distance of the points), as BEEM's is. */
 CV_EXPORTS MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
                                double ratioThreshold = 0.8);
 
 /** @brief How good an estimate is on a labelled case. */
 struct CV_EXPORTS CaseScore {
-    bool success = false;          //!< isSuccess (and a model was returned)
+    /** isSuccess, and a model was returned; on a case without labelled inliers (an unrelated pair)
+        the one right answer is no model, so there success means an empty F. */
+    bool success = false;
+    int accepted = 0;              //!< non-zero mask entries, right or wrong
     int inliersFound = 0;          //!< labelled inliers in the mask
     int nonDegenerateFound = 0;    //!< label-1 inliers in the mask
     double medianInlierError = 0;  //!< median Sampson distance (px) of the labelled inliers; inf without F
@@ -65,8 +73,9 @@ CV_EXPORTS CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run);
 /** The correspondences with ratio <= @p ratioThreshold: what the methods are given. */
 CV_EXPORTS TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold = 0.8);
 
-/** @brief Per scene set and method: success rate, mean inliers and non-degenerate inliers found,
-    median inlier error and median time; printed as one Markdown table. */
+/** @brief Per scene set and method: success rate, mean accepted correspondences, mean inliers and
+    non-degenerate inliers found, median (over runs) of the median inlier error and median time;
+    printed as one Markdown table, scene sets in the order they were first added. */
 class CV_EXPORTS EvaluationTable {
 public:
     void add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds);
@@ -79,7 +88,7 @@ public:
 private:
     struct Cell {
         int runs = 0, successes = 0;
-        double inliers = 0, nonDegenerate = 0;
+        double accepted = 0, inliers = 0, nonDegenerate = 0;
         std::vector<double> errors, times;
     };
     std::vector<std::string> order_;
