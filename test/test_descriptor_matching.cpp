@@ -93,6 +93,28 @@ TEST(BEEM_DescriptorMatching, ratioIsNearestOverSecondNearest) {
     EXPECT_EQ(1.f, tie.ratios[0]);
 }
 
+TEST(BEEM_DescriptorMatching, sameMatchesWhateverTheRNGState) {
+    // Random descriptors: many near ties, where the randomized kd-trees' approximate search differs
+    // from tree to tree.
+    Mat d1(300, 128, CV_32F), d2(400, 128, CV_32F);
+    RNG rng(3);
+    rng.fill(d1, RNG::UNIFORM, 0, 1);
+    rng.fill(d2, RNG::UNIFORM, 0, 1);
+    std::vector<KeyPoint> k1(300), k2(400);
+    for (int i = 0; i < 400; i++) (i < 300 ? k1[i] : k2[i]).pt = Point2f((float)i, 0);
+    for (int i = 0; i < 300; i++) k2[i].pt = Point2f((float)i, 1);
+    theRNG().state = 1;
+    const TwoViewCase a = matchDescriptors(k1, d1, k2, d2);
+    EXPECT_EQ(1u, theRNG().state) << "the caller's random state is left as it was";
+    theRNG().state = 987654321;
+    const TwoViewCase b = matchDescriptors(k1, d1, k2, d2);
+    ASSERT_EQ(a.ratios.size(), b.ratios.size());
+    for (size_t i = 0; i < a.ratios.size(); i++) {
+        EXPECT_EQ(a.keypoints2[i].pt, b.keypoints2[i].pt) << i;
+        EXPECT_EQ(a.ratios[i], b.ratios[i]) << i;
+    }
+}
+
 TEST(BEEM_DescriptorMatching, rejectsBadInput) {
     const Mat d = Mat::ones(4, 8, CV_32F);
     const std::vector<KeyPoint> k(4);

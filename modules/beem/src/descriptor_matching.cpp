@@ -37,7 +37,18 @@ TwoViewCase matchDescriptors(const std::vector<KeyPoint>& keypoints1, InputArray
     // far would make the ratio look more distinctive than it is.
     FlannBasedMatcher matcher(makePtr<flann::KDTreeIndexParams>(4), makePtr<flann::SearchParams>(128));
     std::vector<std::vector<DMatch>> matches;
-    matcher.knnMatch(d1, d2, matches, 2);
+    // FLANN draws the split dimensions of its randomized trees from cv::theRNG(): without a fixed
+    // state the matches (and every result computed from them) would depend on what ran before.
+    RNG& rng = theRNG();
+    const uint64 callerState = rng.state;
+    rng.state = 0x5eed5eedu;
+    try {
+        matcher.knnMatch(d1, d2, matches, 2);
+    } catch (...) {
+        rng.state = callerState;
+        throw;
+    }
+    rng.state = callerState;
     CV_Assert(matches.size() == keypoints1.size());
 
     c.keypoints1 = keypoints1;

@@ -75,7 +75,9 @@ CV_EXPORTS TwoViewCase makeSyntheticScene(const SyntheticSceneParams& params);
 
 /** @brief Putative correspondences by nearest-neighbour matching of descriptors (FLANN kd-trees),
 each keypoint of the first image with its nearest neighbour in the second and Lowe's ratio of the
-two nearest distances. No ratio threshold is applied: the estimator does that. */
+two nearest distances. No ratio threshold is applied: the estimator does that. The randomized
+kd-trees are built from a fixed seed (cv::theRNG() is restored afterwards), so the same descriptors
+give the same matches whatever ran before. */
 CV_EXPORTS TwoViewCase matchDescriptors(const std::vector<KeyPoint>& keypoints1, InputArray descriptors1,
                                         const std::vector<KeyPoint>& keypoints2, InputArray descriptors2);
 
