@@ -1,0 +1,139 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "test_precomp.hpp"
+
+#include "test_accuracy_common.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace opencv_test {
+
+EvaluationTable& accuracyTable() {
+    static EvaluationTable table;
+    return table;
+}
+
+namespace {
+
+// Prints the table once, after the last test: one table per run of the suite is what notes quote.
+class AccuracyTablePrinter : public ::testing::Environment {
+public:
+    void TearDown() override {
+        const EvaluationTable& table = accuracyTable();
+        if (table.sceneSets().empty()) return;
+        std::cout << "\nAccuracy of BEEM and cv::findFundamentalMat (threshold " << kAccuracyThreshold
+                  << " px, maxIters " << kAccuracyMaxIters << ", ratio <= 0.8 given to every method):\n\n";
+        table.print(std::cout);
+        std::cout << std::endl;
+        const char* path = std::getenv("BEEM_ACCURACY_TABLE");
+        if (path && *path) {
+            std::ofstream file(path);
+            table.print(file);
+        }
+    }
+};
+
+::testing::Environment* const printer = ::testing::AddGlobalTestEnvironment(new AccuracyTablePrinter);
+
+}  // namespace
+
+void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem) {
+    ASSERT_EQ((int)usable.ratios.size(), beem.mask.rows);
+    ASSERT_EQ(CV_8UC1, beem.mask.type());
+    if (beem.F.empty()) {
+        EXPECT_EQ(0, countNonZero(beem.mask)) << "a mask without a model";
+        return;
+    }
+    ASSERT_EQ(Size(3, 3), beem.F.size());
+    ASSERT_EQ(CV_64FC1, beem.F.type());
+    Mat w;
+    SVD::compute(beem.F, w);
+    EXPECT_LT(w.at<double>(2), 1e-9 * w.at<double>(0)) << "F is not of rank 2: singular values " << w.t();
+    const Matx33d F(beem.F);
+    int outside = 0;
+    for (int i = 0; i < beem.mask.rows; i++) {
+        if (!beem.mask.at<uchar>(i)) continue;
+        EXPECT_LE(usable.ratios[i], 0.8f) << i;
+        const double d =
+            sampsonDistance(F, Point2d(usable.keypoints1[i].pt), Point2d(usable.keypoints2[i].pt));
+        if (d > kAccuracyThreshold + 1e-9 && outside++ < 5)
+            ADD_FAILURE() << "reported inlier " << i << " is " << d << " px from F";
+    }
+    EXPECT_EQ(0, outside) << "reported inliers beyond the threshold";
+}
+
+std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed) {
+    std::vector<MethodRun> runs;
+    for (int m = 0; m < METHOD_COUNT; m++) {
+        runs.push_back(runMethod(usable, m, kAccuracyThreshold, kAccuracyMaxIters, seed));
+        accuracyTable().add(sceneSet, m, scoreRun(usable, runs.back()), runs.back().milliseconds);
+    }
+    expectValidBeemResult(usable, runs[METHOD_BEEM]);
+    return runs;
+}
+
+void expectBeemNotBehindUsac(const std::string& sceneSet, double points) {
+    const EvaluationTable& table = accuracyTable();
+    const double beem = table.successRate(sceneSet, METHOD_BEEM);
+    ASSERT_GE(beem, 0) << "no BEEM runs in " << sceneSet;
+    int best = -1;
+    for (int m : {METHOD_USAC_DEFAULT, METHOD_USAC_ACCURATE, METHOD_USAC_MAGSAC, METHOD_USAC_PROSAC,
+                  METHOD_USAC_FAST})
+        if (best < 0 || table.successRate(sceneSet, m) > table.successRate(sceneSet, best)) best = m;
+    EXPECT_GE(beem, table.successRate(sceneSet, best) - points - 1e-12)
+        << sceneSet << ": BEEM " << 100 * beem << "%, " << methodName(best) << " "
+        << 100 * table.successRate(sceneSet, best) << "%";
+}
+
+double labelledInlierRate(const TwoViewCase& c) {
+    if (c.labels.empty()) return 0;
+    const size_t outliers = std::count(c.labels.begin(), c.labels.end(), (int)LABEL_OUTLIER);
+    return (double)(c.labels.size() - outliers) / (double)c.labels.size();
+}
+
+std::string usableSummary(const std::vector<TwoViewCase>& usableCases) {
+    CV_Assert(!usableCases.empty());
+    size_t nMin = SIZE_MAX, nMax = 0;
+    double rMin = 1, rMax = 0;
+    for (const TwoViewCase& c : usableCases) {
+        nMin = std::min(nMin, c.ratios.size());
+        nMax = std::max(nMax, c.ratios.size());
+        rMin = std::min(rMin, labelledInlierRate(c));
+        rMax = std::max(rMax, labelledInlierRate(c));
+    }
+    const std::string n = nMin == nMax ? format("%zu", nMin) : format("%zu-%zu", nMin, nMax);
+    const std::string r = cvRound(100 * rMin) == cvRound(100 * rMax)
+                              ? format("%d%%", cvRound(100 * rMin))
+                              : format("%d-%d%%", cvRound(100 * rMin), cvRound(100 * rMax));
+    return "usable N " + n + ", inliers " + r;
+}
+
+void saveCaseIfRequested(const std::string& sceneSet, int index, const TwoViewCase& c) {
+    const char* dir = std::getenv("BEEM_ACCURACY_CASES_DIR");
+    if (!dir || !*dir) return;
+    // The scene set's name, reduced to characters that are safe in a file name.
+    std::string slug;
+    for (char ch : sceneSet) {
+        if (std::isalnum((unsigned char)ch))
+            slug += ch;
+        else if (!slug.empty() && slug.back() != '-')
+            slug += '-';
+    }
+    while (!slug.empty() && slug.back() == '-') slug.pop_back();
+    TwoViewCase named = c;
+    named.description = sceneSet;  // beem_eval groups the cases of one set by their description
+    writeCase(format("%s/%s-%02d.yml.gz", dir, slug.c_str(), index), named);
+}
+
+const TwoViewCase& aloeCase() {
+    static const TwoViewCase c = makeAloeCase(sampleDataDir(), 0.5);
+    return c;
+}
+
+const ChessboardRig& chessboardRig() {
+    static const ChessboardRig rig = calibrateChessboardRig(sampleDataDir());
+    return rig;
+}
+
+}  // namespace opencv_test

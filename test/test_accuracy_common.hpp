@@ -1,0 +1,50 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+//
+// Shared pieces of the accuracy tests: the one results table of a run of the suite, running every
+// method on a case under the same settings, the checks that apply to every BEEM result, and the
+// real cases, computed once per run because SIFT on the sample images is the slow part.
+#ifndef OPENCV_BEEM_TEST_ACCURACY_COMMON_HPP
+#define OPENCV_BEEM_TEST_ACCURACY_COMMON_HPP
+
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+
+// The settings every method gets (issue #4): the paper's threshold and iteration cap.
+const double kAccuracyThreshold = 1.5;
+const int kAccuracyMaxIters = 10000;
+
+/** All results of this run of the accuracy tests, printed as one Markdown table when the suite ends
+    (and written to the file $BEEM_ACCURACY_TABLE when that is set). */
+EvaluationTable& accuracyTable();
+
+/** Runs every method on @p usable (a usableSubset) with seed @p seed, adds each score to
+    accuracyTable() under @p sceneSet and checks BEEM's result with expectValidBeemResult.
+    @return the runs, indexed by EvaluatedMethod. */
+std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed);
+
+/** When BEEM returns a model: F is 3x3 CV_64F of rank 2 and every correspondence in its mask has its
+    centre within the threshold (Sampson distance) and a ratio the estimator may use. */
+void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem);
+
+/** BEEM's success rate on @p sceneSet is not below the best USAC flag's by more than @p points. */
+void expectBeemNotBehindUsac(const std::string& sceneSet, double points = 0.05);
+
+/** Fraction of the case's correspondences that are labelled inliers (label 1 or 2). */
+double labelledInlierRate(const TwoViewCase& c);
+
+/** "usable N a-b, inliers c-d%" over a scene set's cases: what the methods were given. */
+std::string usableSummary(const std::vector<TwoViewCase>& usableCases);
+
+/** Writes @p c to $BEEM_ACCURACY_CASES_DIR/<scene set>-<index>.yml.gz when that variable is set,
+    so that a scene that fails can be rerun on its own with samples/beem_eval (a synthetic set's
+    scene <index> ran with seed <index>: beem_eval --seed=<index>). */
+void saveCaseIfRequested(const std::string& sceneSet, int index, const TwoViewCase& c);
+
+/** The real cases, made on first use and kept for the rest of the run. */
+const TwoViewCase& aloeCase();
+const ChessboardRig& chessboardRig();
+
+}  // namespace opencv_test
+
+#endif  // OPENCV_BEEM_TEST_ACCURACY_COMMON_HPP
