@@ -5,4 +5,7 @@ foreach(_src ${_beem_samples})
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE opencv_beem)
   target_compile_options(${_name} PRIVATE ${BEEM_WARNING_FLAGS})
+  # The samples are built only standalone, so they may use C++17 (std::filesystem); the module's
+  # own sources stay within OpenCV 4.6's C++11.
+  set_target_properties(${_name} PROPERTIES CXX_STANDARD 17)
 endforeach()

@@ -3,11 +3,10 @@
 // The accuracy results are reproducible: every method repeats exactly for a fixed seed, and a case
 // written to a case file and read back gives every method the same input, so the same results
 // (what samples/beem_eval relies on to rerun a scene of the suite).
-#include "test_precomp.hpp"
+#include <cstdio>
 
 #include "test_accuracy_common.hpp"
-
-#include <cstdio>
+#include "test_precomp.hpp"
 
 namespace opencv_test {
 namespace {

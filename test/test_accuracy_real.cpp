@@ -3,12 +3,11 @@
 // BEEM against cv::findFundamentalMat on real image pairs with known geometry: the rectified aloe
 // pair with its ground-truth disparity, the pairs of a chessboard-calibrated stereo rig, and pairs of
 // unrelated images. The sample images must be in sampleDataDir() (scripts/setup.sh puts them there).
-#include "test_precomp.hpp"
-
-#include "test_accuracy_common.hpp"
-
 #include <iomanip>
 #include <iostream>
+
+#include "test_accuracy_common.hpp"
+#include "test_precomp.hpp"
 
 namespace opencv_test {
 namespace {
@@ -115,18 +114,14 @@ TEST(BEEM_Accuracy_Real, unrelated_pair_gives_no_model) {
 }
 
 TEST(BEEM_Accuracy_Real, unrelated_pair_with_more_chance_matches) {
-    // KNOWN FAILURE, relaxed: the goal is no model in every run. With 121 usable matches a chance
-    // support of 8 (6.6% of |C|) is above BEEMParams::outlierSupportLimit (3.5%), where P_om is 1 and
-    // P_q jumps to 1; BEEM then stops "converged" and returns an F whose final mask holds 0 to 3
-    // matches. At the time of writing this happened in 4 of these 10 runs (6 of seeds 0..19).
+    // With about 120 usable matches a chance support of 8 is above BEEMParams::outlierSupportLimit
+    // (3.5% of |C|), so P_q reaches 1 on a chance model; its final mask then holds fewer than the
+    // eight inliers a returned model needs. Both directions, which differ in their matches.
     std::string name;
     const int seeds = 10;
-    const int models = modelsOnUnrelatedPair("graf1.png", "left01.jpg", 1, seeds, name);
-    if (models > 0)
-        std::cout << "KNOWN FAILURE: BEEM returned a model on " << models << " of " << seeds << " runs of "
-                  << name << "\n";
-    EXPECT_LE(2 * models, seeds) << name;
+    EXPECT_EQ(0, modelsOnUnrelatedPair("graf1.png", "left01.jpg", 1, seeds, name)) << name;
     expectBeemNotBehindUsac(name);
+    EXPECT_EQ(0, modelsOnUnrelatedPair("left01.jpg", "graf1.png", 1, seeds, name)) << name;
 }
 
 }  // namespace

@@ -2,9 +2,8 @@
 //
 // BEEM against cv::findFundamentalMat's USAC and classic flags on synthetic scene sets after the
 // paper's Table I, every method on the same usable correspondences in the same run.
-#include "test_precomp.hpp"
-
 #include "test_accuracy_common.hpp"
+#include "test_precomp.hpp"
 
 namespace opencv_test {
 namespace {

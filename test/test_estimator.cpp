@@ -225,20 +225,24 @@ TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
 
 TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
     // At N = 100 and 10% inliers the best support has 5 to 9 members, too few and too clustered for
-    // an eight-point fit on their centres: the returned model must still keep most of them.
-    double kept = 0;
-    const int runs = 10;
-    for (int s = 1; s <= runs; s++) {
+    // an eight-point fit on their centres: a returned model must still keep most of them (a refit
+    // on the centres alone kept none on some seeds, and returned a model on only 3 of these 10).
+    int returned = 0;
+    for (int s = 1; s <= 10; s++) {
         const TwoViewCase c = usableSubset(scene(SCENE_DOMINANT_PLANE, 0.1, 0.7, 100, s));
         BEEMReport report;
         Mat mask;
         Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, BEEMParams(), report);
-        ASSERT_FALSE(F.empty()) << "seed " << s;
+        if (F.empty()) {
+            EXPECT_EQ(0, countNonZero(mask)) << "seed " << s;
+            continue;
+        }
+        returned++;
         expectValidModel(F, mask, c, BEEMParams().threshold);
-        EXPECT_GE(report.inliers, 3) << "seed " << s;
-        kept += (double)report.inliers / report.bestSupport;
+        EXPECT_GE(report.inliers, 8) << "seed " << s;
+        EXPECT_GE(report.inliers, 0.8 * report.bestSupport) << "seed " << s;
     }
-    EXPECT_GE(kept / runs, 0.7);
+    EXPECT_GE(returned, 4);
 }
 
 // ---- bad input -------------------------------------------------------------------------------

@@ -1,10 +1,10 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
 // Unit tests of the evaluation utilities (evaluation.cpp) on hand-built cases whose scores are known.
-#include "test_precomp.hpp"
-
 #include <set>
 #include <sstream>
+
+#include "test_precomp.hpp"
 
 namespace opencv_test {
 namespace {

@@ -8,12 +8,12 @@ namespace beem {
 namespace detail {
 
 namespace {
-// The sequential test of local hypotheses against a trusted S_best: a model that improves on
-// S_best keeps nearly all of it (here 95% of its members), a distorted one loses many (keeps
-// half); a model that would improve is wrongly rejected with probability at most 1/1000.
-const double kSprtLoss = 0.05;
-const double kSprtBadKeep = 0.5;
+// The sequential test of local hypotheses: a model that would enlarge S_best is wrongly rejected
+// with probability at most 1/1000, whatever the assumed support rate of a failed hypothesis; that
+// rate, half the best rate, only sets how fast the test decides (measured against 0.3 and a
+// learned rate on the benchmark scenes).
 const double kSprtLogA = 6.907755;  // log(1000)
+const double kSprtBadFraction = 0.5;
 }  // namespace
 
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
@@ -21,7 +21,7 @@ BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
                        const OutlierSupportDistribution& pom)
     : corr_(corr), pin_(inlierProbability), params_(params), pom_(pom), scorer_(corr, params.threshold) {}
 
-void BEEMSearch::bestUpdated(const Model& best, RNG& rng) {
+void BEEMSearch::bestUpdated(const Model& best) {
     const int n = (int)corr_.size();
     inBest_.assign(n, 0);
     for (int i : best.support) inBest_[i] = 1;
@@ -34,10 +34,6 @@ void BEEMSearch::bestUpdated(const Model& best, RNG& rng) {
     nextOutside_ = 0;
     best_.reset(best.support, pin_);
     outside_.reset(outsideByProbability_, pin_);
-    bestInRandomOrder_ = best.support;
-    for (size_t j = 0; j + 1 < bestInRandomOrder_.size(); j++)
-        std::swap(bestInRandomOrder_[j],
-                  bestInRandomOrder_[j + rng.uniform(0, (int)(bestInRandomOrder_.size() - j))]);
 }
 
 Model BEEMSearch::run(BEEMReport& report) {
@@ -46,6 +42,8 @@ Model BEEMSearch::run(BEEMReport& report) {
     std::vector<int> everyone(n);
     for (int i = 0; i < n; i++) everyone[i] = i;
     all_.reset(everyone, pin_);
+    randomOrder_ = everyone;
+    for (int j = 0; j + 1 < n; j++) std::swap(randomOrder_[j], randomOrder_[j + rng.uniform(0, n - j)]);
 
     Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement);
     BEEMTermination termination(n);
@@ -88,18 +86,19 @@ Model BEEMSearch::run(BEEMReport& report) {
         Eigen::Matrix3d F[3];
         const int count = modelFromSample(corr_, sample, extra, buffer, F);
         // Local exploration is only of use when it beats S_best. Once S_best is trusted (P_q = 1),
-        // a hypothesis that loses S_best's members is recognised after a few of them by a
-        // sequential test, and only the others are scored on all of C: this keeps the
-        // |C| - |S_best| samples of the final phase from costing |C| each.
+        // a hypothesis whose support rate is clearly below S_best's is recognised after a few
+        // correspondences by a sequential test, and only the others are scored on all of C: this
+        // keeps the |C| - |S_best| samples of the final phase from costing |C| each.
         const bool screen = params_.screenLocalHypotheses && local && quality >= 1.0;
+        const double epsilon = (double)best.support.size() / n;
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
-            if (screen) {
-                int tested = 0;
-                const bool keeps = scorer_.keepsSupport(F[m], bestInRandomOrder_, kSprtLoss, kSprtBadKeep,
-                                                        kSprtLogA, tested);
-                report.sprtRejections += !keeps;
-                if (!keeps) continue;
+            if (screen && epsilon < 1) {
+                if (!scorer_.sequentialTest(F[m], randomOrder_, epsilon, kSprtBadFraction * epsilon,
+                                            kSprtLogA)) {
+                    report.sprtRejections++;
+                    continue;
+                }
             }
             scorer_.score(F[m], &members);
             if (members.size() > candidate.support.size() || candidate.support.empty()) {
@@ -118,7 +117,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             exploitation.run(candidate, rng, report.iterations, params_.maxIterations);
             if (candidate.support.size() > best.support.size()) {
                 best = candidate;
-                bestUpdated(best, rng);
+                bestUpdated(best);
                 updated = true;
             }
         }

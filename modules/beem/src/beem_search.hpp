@@ -21,7 +21,7 @@ public:
     Model run(BEEMReport& report);
 
 private:
-    void bestUpdated(const Model& best, RNG& rng);
+    void bestUpdated(const Model& best);
 
     const std::vector<SiftCorrespondence>& corr_;
     const std::vector<double>& pin_;
@@ -31,7 +31,7 @@ private:
     WeightedSampler all_, best_, outside_;
     std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
     size_t nextOutside_ = 0;
-    std::vector<int> bestInRandomOrder_;  // S_best shuffled, for the sequential test
+    std::vector<int> randomOrder_;  // C shuffled once, for the sequential test
     std::vector<char> inBest_;
 };
 

@@ -2,14 +2,13 @@
 //
 // Real dominant-plane cases from a calibrated-by-chessboard stereo rig: the rig's F from the corners
 // of all its pairs, and SIFT matches of one pair labelled by their epipolar distance to it.
-#include "precomp.hpp"
-
+#include <fstream>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <fstream>
-#include <limits>
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {

@@ -40,6 +40,8 @@ BEEMReport::BEEMReport()
 
 namespace {
 
+const size_t kMinimumInliers = 8;
+
 void checkParams(const BEEMParams& p) {
     if (!(p.threshold > 0) || !std::isfinite(p.threshold))
         CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: threshold = %g must be > 0", p.threshold));
@@ -174,9 +176,12 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         beem::detail::BEEMSearch search(corr, pin, params, *pom);
         const beem::detail::Model best = search.run(report);
         Eigen::Matrix3d Fe;
+        // A model confirmed by fewer inliers than the eight-point minimum is not determined by its
+        // support; at small |C| the fraction limit of P_om admits such chance models.
         if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
             beem::detail::refineFinalModel(corr, best.F, best.support, params.threshold,
-                                           params.refineIterations, Fe, inliers)) {
+                                           params.refineIterations, Fe, inliers) &&
+            inliers.size() >= kMinimumInliers) {
             F.create(3, 3, CV_64F);
             for (int r = 0; r < 3; r++)
                 for (int c = 0; c < 3; c++) F.at<double>(r, c) = Fe(r, c);

@@ -2,12 +2,11 @@
 //
 // Real two-view cases from the sample images: SIFT matching of image files, ground-truth labels
 // of a rectified pair from its disparity map, and unrelated pairs.
-#include "precomp.hpp"
-
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <cstdlib>
+#include "precomp.hpp"
 
 namespace cv {
 namespace beem {

@@ -69,14 +69,13 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) co
     return count;
 }
 
-bool SupportScorer::keepsSupport(const Eigen::Matrix3d& F, const std::vector<int>& order, double eta,
-                                 double delta, double logA, int& tested) const {
-    const double kept = std::log(delta / (1 - eta)), lost = std::log((1 - delta) / eta);
+bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, const std::vector<int>& order, double epsilon,
+                                   double delta, double logA) const {
+    const double consistentWeight = std::log(delta / epsilon);
+    const double inconsistentWeight = std::log((1 - delta) / (1 - epsilon));
     double evidence = 0;  // log-likelihood ratio of "bad" over "good"
-    tested = 0;
     for (int i : order) {
-        tested++;
-        evidence += consistent(F, i) ? kept : lost;
+        evidence += consistent(F, i) ? consistentWeight : inconsistentWeight;
         if (evidence >= logA) return false;
         if (evidence <= -logA) return true;
     }

@@ -25,14 +25,14 @@ public:
     /** Whether correspondence i is consistent with F. */
     bool consistent(const Eigen::Matrix3d& F, int i) const;
 
-    /** A sequential probability ratio test (Wald) that F keeps the members of a trusted support:
-        @p order's members are tested in turn, each consistent one weighing for "good" (a member is
-        kept with probability 1 - eta) and each lost one for "bad" (kept with probability delta).
-        Returns false once the evidence for "bad" reaches @p logA (so a good model is rejected with
-        probability at most exp(-logA)), true once the evidence for "good" does, or at the end.
-        @p tested receives the number of members evaluated. */
-    bool keepsSupport(const Eigen::Matrix3d& F, const std::vector<int>& order, double eta, double delta,
-                      double logA, int& tested) const;
+    /** A sequential probability ratio test (Wald; Chum and Matas' R-RANSAC with SPRT) of whether F
+        can match a support rate @p epsilon: correspondences are tested in the (random) @p order,
+        each consistent one weighing for "good" (rate epsilon) and each other one for "bad"
+        (rate @p delta < epsilon). Returns false once the evidence for "bad" reaches @p logA, so a
+        model with a support rate of at least epsilon is rejected with probability at most
+        exp(-logA); true once the evidence for "good" reaches it, or at the end of the order. */
+    bool sequentialTest(const Eigen::Matrix3d& F, const std::vector<int>& order, double epsilon, double delta,
+                        double logA) const;
 
 private:
     bool extraPointsConsistent(const Eigen::Matrix3d& F, int i) const;

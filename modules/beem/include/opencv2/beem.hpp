@@ -77,9 +77,10 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** Iterations minimising the Sampson error of the final rank-2 refit. Default 5. */
     CV_PROP_RW int refineIterations;
     /** Once P_q = 1, screen each local-exploration hypothesis with a sequential probability ratio
-        test on the members of S_best before scoring it on all correspondences. A hypothesis that
-        would enlarge S_best is rejected with probability at most 1/1000; the final phase then
-        costs O(|C|) instead of O(|C|^2). Default true. */
+        test (Wald; the SPRT of Chum and Matas) of its support rate against S_best's before scoring
+        it on all correspondences. A hypothesis that would enlarge S_best is rejected with
+        probability at most 1/1000, and most of the |C| - |S_best| samples of the final phase are
+        decided after a few correspondences instead of |C|. Default true. */
     CV_PROP_RW bool screenLocalHypotheses;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
@@ -124,7 +125,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
        within BEEMParams::threshold, Sampson distance), like cv::findFundamentalMat's.
 @param params the parameters.
 @return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
-        fewer than two usable correspondences or no model with support above chance.
+        fewer than two usable correspondences, or no model with support above chance (P_q below
+        BEEMParams::confidence, or fewer than 8 inliers, the eight-point minimum, in the mask).
 
 Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, negative size)
 throws cv::Exception naming the argument.
@@ -153,7 +155,7 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
 #include "opencv2/beem/evaluation.hpp"
 #include "opencv2/beem/geometry.hpp"
 #include "opencv2/beem/prior.hpp"
-#include "opencv2/beem/two_view_case.hpp"
 #include "opencv2/beem/real_scenes.hpp"
+#include "opencv2/beem/two_view_case.hpp"
 
 #endif  // OPENCV_BEEM_HPP
