@@ -13,7 +13,7 @@ set(_ts_dir "${OPENCV_SOURCE_DIR}/modules/ts")
 if(NOT EXISTS "${_ts_dir}/src/ts.cpp")
   message(FATAL_ERROR
     "OpenCV's ts module source was not found in '${OPENCV_SOURCE_DIR}'.\n"
-    "Run 'sudo scripts/setup.sh' (it unpacks Debian's OpenCV ${OpenCV_VERSION} source package into "
+    "Run 'scripts/setup.sh' (it unpacks Debian's OpenCV ${OpenCV_VERSION} source package into "
     "~/.cache/beem/opencv-source), or pass -DOPENCV_SOURCE_DIR=<unpacked opencv-${OpenCV_VERSION}>, "
     "or configure with -DBEEM_BUILD_TESTS=OFF.")
 endif()

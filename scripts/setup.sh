@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# One-command setup for a fresh Debian 12 machine (run as root). Idempotent: a second run finds
+# One-command setup for a fresh Debian 12 machine. Run it as root, or as the user who builds and
+# tests (the apt steps then use sudo, and the cache is that user's). Idempotent: a second run finds
 # everything in place and downloads nothing.
 #
 # Installs: the compiler tool chain, CMake, Ninja, OpenCV 4.6, Eigen 3, FLANN; unpacks Debian's
