@@ -9,11 +9,10 @@
 //
 //   beem_eval [--runs=N] [--seed=S] [--threshold=PX] [--max-iters=N] [--methods=BEEM,USAC_MAGSAC,...]
 //             [--ratio=R] [--by-file | --set=NAME] case.yml.gz ...
-#include <opencv2/beem.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <opencv2/beem.hpp>
 #include <sstream>
 
 using namespace cv;

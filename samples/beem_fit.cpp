@@ -3,7 +3,6 @@
 // Fits F to a real image pair with BEEM: SIFT keypoints, ratio matching, findFundamentalMatBEEM.
 // Prints F, the inlier count and the timing, and USAC_DEFAULT on the same matches for comparison.
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <opencv2/beem.hpp>
 #include <opencv2/calib3d.hpp>
@@ -11,12 +10,6 @@
 #include <opencv2/imgcodecs.hpp>
 
 using namespace cv;
-
-static std::string dataDir() {
-    const char* env = std::getenv("BEEM_DATA_DIR");
-    const char* home = std::getenv("HOME");
-    return env ? env : std::string(home ? home : ".") + "/.cache/beem/data";
-}
 
 int main(int argc, char** argv) {
     const String keys =
@@ -33,8 +26,8 @@ int main(int argc, char** argv) {
         return 0;
     }
     std::string p1 = parser.get<std::string>("@image1"), p2 = parser.get<std::string>("@image2");
-    if (p1.empty()) p1 = dataDir() + "/aloeL.jpg";
-    if (p2.empty()) p2 = dataDir() + "/aloeR.jpg";
+    if (p1.empty()) p1 = beem::sampleDataDir() + "/aloeL.jpg";
+    if (p2.empty()) p2 = beem::sampleDataDir() + "/aloeR.jpg";
     const Mat im1 = imread(p1, IMREAD_GRAYSCALE), im2 = imread(p2, IMREAD_GRAYSCALE);
     if (im1.empty() || im2.empty()) {
         std::fprintf(stderr, "cannot read %s or %s (run scripts/setup.sh to get the sample images)\n",
@@ -72,7 +65,7 @@ int main(int argc, char** argv) {
         std::cout << "F =\n" << F << "\n";
         std::printf(
             "BEEM: %d inliers of %d used matches, %d samples (%d global, %d local, %d exploitations), "
-            "alpha-hat %.3f, P_q %.3f, %.3f ms per call (median-free mean of %d)\n",
+            "alpha-hat %.3f, P_q %.3f, %.3f ms per call (mean of %d calls)\n",
             report.inliers, report.usedCorrespondences, report.iterations, report.globalExplorations,
             report.localExplorations, report.exploitations, report.estimatedInlierRate, report.modelQuality,
             tm.getTimeMilli() / runs, runs);

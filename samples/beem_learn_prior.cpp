@@ -129,11 +129,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     std::string dir = parser.get<std::string>("data");
-    if (dir.empty()) {
-        const char* env = std::getenv("BEEM_DATA_DIR");
-        const char* home = std::getenv("HOME");
-        dir = env ? env : std::string(home ? home : ".") + "/.cache/beem/data";
-    }
+    if (dir.empty()) dir = beem::sampleDataDir();
     const double threshold = parser.get<double>("threshold");
     const double offset = BEEMParams().pointOffset;
     RNG rng((uint64)parser.get<int>("seed"));

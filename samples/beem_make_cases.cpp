@@ -8,10 +8,9 @@
 //   beem_make_cases synthetic --kind=dominant_plane --n=300 --rate=0.1 --share=0.8 --seed=1
 //   --out=plane.yml.gz beem_make_cases synthetic --count=20 --description="plane 15-30%" --out=cases/
 //   beem_make_cases all --out=cases/
-#include <opencv2/beem.hpp>
-
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/beem.hpp>
 #include <string>
 
 using namespace cv;

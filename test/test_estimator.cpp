@@ -1,6 +1,8 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "test_precomp.hpp"
 
+#include "test_accuracy_common.hpp"
+
 namespace opencv_test {
 namespace {
 
@@ -123,28 +125,6 @@ TEST(BEEM_Estimator, max_iterations_is_a_hard_cap) {
     EXPECT_EQ(BEEMReport::STOP_MAX_ITERATIONS, report.stopReason);
 }
 
-// The correspondences a method is given: those under the ratio threshold.
-TwoViewCase usable(const TwoViewCase& c, float ratioThreshold = 0.8f) {
-    TwoViewCase u = c;
-    u.keypoints1.clear();
-    u.keypoints2.clear();
-    u.ratios.clear();
-    u.labels.clear();
-    for (size_t i = 0; i < c.ratios.size(); i++)
-        if (c.ratios[i] <= ratioThreshold) {
-            u.keypoints1.push_back(c.keypoints1[i]);
-            u.keypoints2.push_back(c.keypoints2[i]);
-            u.ratios.push_back(c.ratios[i]);
-            u.labels.push_back(c.labels[i]);
-        }
-    return u;
-}
-
-double inlierRate(const TwoViewCase& c) {
-    return (double)std::count_if(c.labels.begin(), c.labels.end(), [](int l) { return l != LABEL_OUTLIER; }) /
-           (double)c.labels.size();
-}
-
 TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
     // A prior learned on sharp scenes, used on pairs whose inlier ratios are shifted up as a blurred,
     // noisy pair's are. The plain CDF fit collapses alpha-hat; the priors must not go silent:
@@ -171,12 +151,12 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
         p.inlierRate = 0.3;
         p.inlierRatioScale = 2.2;
         p.seed = 21 + s;
-        const TwoViewCase blurred = usable(makeSyntheticScene(p));
+        const TwoViewCase blurred = usableSubset(makeSyntheticScene(p));
         BEEMReport report;
         Mat mask;
         Mat F = findFundamentalMatBEEM(blurred.keypoints1, blurred.keypoints2, blurred.ratios, mask, params,
                                        report);
-        collapse += report.estimatedInlierRate / inlierRate(blurred);
+        collapse += report.estimatedInlierRate / labelledInlierRate(blurred);
         successes += !F.empty() && isSuccess(blurred, mask);
         const double alpha = std::max(report.estimatedInlierRate, params.minPriorInlierRate);
         double pin[2] = {0, 0}, count[2] = {0, 0};
