@@ -1,7 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include "test_precomp.hpp"
-
 #include "test_accuracy_common.hpp"
+#include "test_precomp.hpp"
 
 namespace opencv_test {
 namespace {

@@ -4,7 +4,6 @@
 
 #include <opencv2/beem/two_view_case.hpp>
 #include <opencv2/core.hpp>
-
 #include <string>
 #include <vector>
 
