@@ -57,6 +57,45 @@ TEST(BEEM_Solvers, eight_point_recovers_F_from_noise_free_points) {
     }
 }
 
+TEST(BEEM_Solvers, eight_point_is_the_least_squares_solution_on_noisy_points) {
+    // Reference: the smallest right singular vector of the normalized design matrix (cv::SVD),
+    // without the rank-2 constraint, denormalized.
+    RNG rng(21);
+    for (int trial = 0; trial < 30; trial++) {
+        Rig rig(rng);
+        const int n = 8 + trial % 20;
+        std::vector<Point2d> p1, p2;
+        makePoints(rig, rng, n, p1, p2);
+        for (int i = 0; i < n; i++) {
+            p1[i] += Point2d(rng.gaussian(1.0), rng.gaussian(1.0));
+            p2[i] += Point2d(rng.gaussian(1.0), rng.gaussian(1.0));
+        }
+        Matx33d T[2];
+        const std::vector<Point2d>* views[2] = {&p1, &p2};
+        for (int v = 0; v < 2; v++) {
+            Point2d c(0, 0);
+            for (const Point2d& p : *views[v]) c += p * (1.0 / n);
+            double mean = 0;
+            for (const Point2d& p : *views[v]) mean += cv::norm(p - c) / n;
+            const double s = std::sqrt(2.0) / mean;
+            T[v] = Matx33d(s, 0, -s * c.x, 0, s, -s * c.y, 0, 0, 1);
+        }
+        Mat A(n, 9, CV_64F);
+        for (int i = 0; i < n; i++) {
+            const Vec3d a = T[0] * Vec3d(p1[i].x, p1[i].y, 1), b = T[1] * Vec3d(p2[i].x, p2[i].y, 1);
+            const double row[9] = {b[0] * a[0], b[0] * a[1], b[0], b[1] * a[0], b[1] * a[1], b[1],
+                                   a[0],        a[1],        1};
+            for (int k = 0; k < 9; k++) A.at<double>(i, k) = row[k];
+        }
+        Mat f;
+        SVD::solveZ(A, f);
+        const Matx33d reference = T[1].t() * Matx33d((double*)f.data) * T[0];
+        Matx33d F;
+        ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, false, F));
+        EXPECT_LT(distanceUpToScale(F, reference), 1e-6) << "n=" << n;
+    }
+}
+
 TEST(BEEM_Solvers, eight_point_rejects_degenerate_input) {
     std::vector<Point2d> p1(8, Point2d(10, 20)), p2(8, Point2d(30, 40));
     Matx33d F;

@@ -4,10 +4,11 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Eigenvalues>  // the closed-form 3x3 solver of closestRank2
 #include <cmath>
 
 #include "point_normalization.hpp"
+#include "symmetric_eigenvalues.hpp"
 
 namespace cv {
 namespace beem {
@@ -51,23 +52,24 @@ inline Eigen::Matrix3d closestRank2(const Eigen::Matrix3d& F) {
 }
 
 /** An orthonormal basis of the @p dimension-dimensional (near-)null space of the symmetric positive
-    semi-definite M (dimension 1 or 2): its eigenvalues alone, then inverse iteration with a shift
-    just below the smallest one. With that shift each step shrinks the error by orders of
-    magnitude, so two steps match the full eigendecomposition at a fraction of its cost.
-    Returns false when the next eigenvalue is not clear of zero (the null space is larger). */
+    semi-definite M (dimension 1 or 2). Only two facts about the spectrum are needed: how many
+    eigenvalues are near zero (more than @p dimension: the fit is degenerate, return false) and a
+    value just below the smallest. Both come from Sturm counts on M's tridiagonal form, which costs
+    a fraction of an eigensolver; inverse iteration with that shift then converges in two steps.
+    (Unshifted inverse iteration was tried and was slower: on noisy samples the next eigenvalue is
+    too close to the smallest for it to converge in a few steps.) */
 inline bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis) {
-    Eigen::SelfAdjointEigenSolver<Matrix9d> eig(M, Eigen::EigenvaluesOnly);
-    if (eig.info() != Eigen::Success) return false;
-    const Vector9d& ev = eig.eigenvalues();
-    const double scale = ev(8);
-    if (!(scale > 0) || !(ev(dimension) > 1e-12 * scale)) return false;
+    const Tridiagonal9 T(M);
+    const double scale = T.largestUpperBound();
+    if (!(scale > 0) || !std::isfinite(scale)) return false;
+    if (T.countBelow(1e-13 * scale) > dimension) return false;  // rounding leaves ~1e-15
+    const double lambda0 = T.smallestLowerBound(1e-3, scale);
     Matrix9d shifted = M;
-    shifted.diagonal().array() -= ev(0) * (1 - 1e-6) - 1e-14 * scale;
-    const Eigen::LLT<Matrix9d> llt(shifted);  // positive definite: the shift is below the smallest eigenvalue
+    shifted.diagonal().array() -= lambda0 - 1e-14 * scale;
+    const Eigen::LLT<Matrix9d> llt(shifted);  // positive definite: the shift is below lambda_0
     if (llt.info() != Eigen::Success) return false;
-    // A fixed, irregular start that no null space is orthogonal to.
     Vector9d x, y;
-    for (int i = 0; i < 9; i++) {
+    for (int i = 0; i < 9; i++) {  // a fixed, irregular start that no null space is orthogonal to
         x(i) = 1.0 + 0.1 * i - 0.013 * i * i;
         y(i) = (i % 2 ? -1.0 : 1.0) * (0.5 + 0.07 * i);
     }
