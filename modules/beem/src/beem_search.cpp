@@ -51,7 +51,6 @@ Model BEEMSearch::run(BEEMReport& report) {
     std::vector<int> sample, members, drawn;
     std::vector<PointPair> buffer;
     size_t bestGlobal = 0, bestLocal = 0;
-    int explorations = 0;
     double quality = 0;
     report.stopReason = BEEMReport::STOP_MAX_ITERATIONS;
     const double logFailure = std::log(1.0 - params_.confidence);
@@ -81,7 +80,6 @@ Model BEEMSearch::run(BEEMReport& report) {
             report.localExplorations++;
         }
         report.iterations++;
-        explorations++;
 
         Eigen::Matrix3d F[3];
         const int count = modelFromSample(corr_, sample, extra, buffer, F);
@@ -122,7 +120,9 @@ Model BEEMSearch::run(BEEMReport& report) {
             }
         }
 
-        quality = modelQuality(pom_, (int)best.support.size(), n, explorations, params_.outlierSupportLimit);
+        quality =
+            modelQuality(pom_, (int)best.support.size(), n,
+                         report.globalExplorations + report.localExplorations, params_.outlierSupportLimit);
         termination.update(updated, quality, (int)best.support.size());
         if (termination.done()) {
             report.stopReason = BEEMReport::STOP_CONVERGED;
