@@ -3,7 +3,6 @@
 // The whole estimators on the synthetic grid of issue #5: N x inlier rate x degenerate share, BEEM
 // and cv::findFundamentalMat with the USAC and RANSAC flags it is compared with, all with the same
 // threshold, iteration cap and input (the correspondences with ratio <= 0.8).
-#include <numeric>
 #include <opencv2/calib3d.hpp>
 
 #include "perf_cases.hpp"
@@ -67,18 +66,11 @@ PERF_TEST_P(Synthetic_Method, findFundamentalMat,
             testing::Combine(BEEM_PERF_SIZES, BEEM_PERF_RATES, BEEM_PERF_SHARES, FundamentalMethod::all())) {
     const TwoViewCase& c = perfCase(get<0>(GetParam()), get<1>(GetParam()), get<2>(GetParam()));
     const int method = get<3>(GetParam());
-    std::vector<int> order(c.ratios.size());
-    std::iota(order.begin(), order.end(), 0);
-    // PROSAC samples from growing sets of the best-ranked correspondences: rank by ratio, as BEEM's
-    // prior does, so that PROSAC gets the same side information.
-    if (method == USAC_PROSAC)
-        std::stable_sort(order.begin(), order.end(),
-                         [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
+    // The same input as the accuracy tests give each method (PROSAC's ranked by ratio, the side
+    // information BEEM's prior uses); the case is already the usable subset.
+    std::vector<int> index;
     std::vector<Point2f> points1, points2;
-    for (int i : order) {
-        points1.push_back(c.keypoints1[i].pt);
-        points2.push_back(c.keypoints2[i].pt);
-    }
+    methodInput(c, 1.0, method == USAC_PROSAC, index, points1, points2);
     Mat F, mask;
 
     // cv::theRNG() is reset before every sample by the harness, so FM_RANSAC repeats exactly.

@@ -51,6 +51,23 @@ TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold) {
     return u;
 }
 
+void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio, std::vector<int>& index,
+                 std::vector<Point2f>& points1, std::vector<Point2f>& points2) {
+    index.clear();
+    for (int i = 0; i < (int)c.ratios.size(); i++)
+        if (c.ratios[i] <= ratioThreshold) index.push_back(i);
+    // PROSAC draws from progressively larger sets of the top-ranked correspondences.
+    if (sortByRatio)
+        std::stable_sort(index.begin(), index.end(),
+                         [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
+    points1.clear();
+    points2.clear();
+    for (int i : index) {
+        points1.push_back(c.keypoints1[i].pt);
+        points2.push_back(c.keypoints2[i].pt);
+    }
+}
+
 MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
                     double ratioThreshold) {
     CV_Assert(method >= 0 && method < METHOD_COUNT);
@@ -75,17 +92,8 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         return run;
     }
     std::vector<int> index;
-    for (int i = 0; i < n; i++)
-        if (c.ratios[i] <= ratioThreshold) index.push_back(i);
-    // PROSAC draws from progressively larger sets of the top-ranked correspondences.
-    if (method == METHOD_USAC_PROSAC)
-        std::stable_sort(index.begin(), index.end(),
-                         [&c](int a, int b) { return c.ratios[a] < c.ratios[b]; });
     std::vector<Point2f> p1, p2;
-    for (int i : index) {
-        p1.push_back(c.keypoints1[i].pt);
-        p2.push_back(c.keypoints2[i].pt);
-    }
+    methodInput(c, ratioThreshold, method == METHOD_USAC_PROSAC, index, p1, p2);
     const int minimum = method == METHOD_FM_LMEDS || method == METHOD_FM_RANSAC ? 8 : 7;
     if ((int)p1.size() < minimum) return run;
     theRNG().state = (uint64)(int64)seed ? (uint64)(int64)seed : 0xffffffffu;

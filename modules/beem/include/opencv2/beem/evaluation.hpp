@@ -43,6 +43,13 @@ struct CV_EXPORTS MethodRun {
     int iterations = -1;  //!< samples drawn (BEEM only; -1 otherwise)
 };
 
+/** @brief The point correspondences a cv::findFundamentalMat method is given: the keypoint centres
+    of the correspondences with ratio <= @p ratioThreshold, in increasing ratio when @p sortByRatio
+    (what USAC_PROSAC requires), else in their order; @p index maps them back to the case. */
+CV_EXPORTS void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio,
+                            std::vector<int>& index, std::vector<Point2f>& points1,
+                            std::vector<Point2f>& points2);
+
 /** @brief Runs one method on a case with the same settings for all: correspondences with a ratio
     above @p ratioThreshold are withheld from every method (mask 0), @p threshold (px) and
     @p maxIters are passed to each, confidence 0.99. @p seed seeds BEEM and cv::theRNG() (for
