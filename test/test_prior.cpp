@@ -93,6 +93,12 @@ TEST(BEEM_RatioPrior, inlier_probability_is_bayes_rule) {
         last = p;
     }
     EXPECT_GT(prior.inlierProbability(0.5, 0.4, 1, 0.8), prior.inlierProbability(0.5, 0.1, 1, 0.8));
+    const std::vector<float> ratios = {0.1f, 0.45f, 0.7f, 0.79f};
+    const std::vector<double> batch = prior.inlierProbabilities(ratios, 0.3, 1.2, 0.8);
+    ASSERT_EQ(ratios.size(), batch.size());
+    for (size_t i = 0; i < ratios.size(); i++)
+        EXPECT_EQ(prior.inlierProbability(ratios[i], 0.3, 1.2, 0.8), batch[i])
+            << "the batch is the same rule";
 }
 
 TEST(BEEM_RatioPrior, save_and_load_round_trip) {

@@ -169,9 +169,10 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors silent;
         // the floor keeps their ordering and relative weights meaningful.
         const double alpha = std::max(fit.alpha, params.minPriorInlierRate);
-        std::vector<double> pin(corr.size());
-        for (size_t j = 0; j < corr.size(); j++)
-            pin[j] = prior->inlierProbability(ratios[usedIndex[j]], alpha, fit.scale, params.ratioThreshold);
+        std::vector<float> used(corr.size());
+        for (size_t j = 0; j < corr.size(); j++) used[j] = ratios[usedIndex[j]];
+        const std::vector<double> pin =
+            prior->inlierProbabilities(used, alpha, fit.scale, params.ratioThreshold);
 
         beem::detail::BEEMSearch search(corr, pin, params, *pom);
         const beem::detail::Model best = search.run(report);

@@ -118,14 +118,28 @@ double RatioPrior::inlierCdf(double r, double scale) const { return empiricalCdf
 
 double RatioPrior::outlierCdf(double r) const { return empiricalCdf(outliers_, r); }
 
+double RatioPrior::inlierProbability(double r, double alpha, double scale, double inlierMass,
+                                     double outlierMass) const {
+    const double fin = inlierDensity(r, scale) / inlierMass * alpha;
+    const double fout = outlierDensity(r) / outlierMass * (1 - alpha);
+    return fin / (fin + fout);
+}
+
 double RatioPrior::inlierProbability(double r, double alpha, double scale, double ratioThreshold) const {
     // alpha is the inlier rate among the ratios used (r <= r_thresh), so both densities are
     // conditioned on r <= r_thresh.
-    const double inT = std::max(1e-12, inlierCdf(ratioThreshold, scale));
-    const double outT = std::max(1e-12, outlierCdf(ratioThreshold));
-    const double fin = inlierDensity(r, scale) / inT * alpha;
-    const double fout = outlierDensity(r) / outT * (1 - alpha);
-    return fin / (fin + fout);
+    return inlierProbability(r, alpha, scale, std::max(1e-12, inlierCdf(ratioThreshold, scale)),
+                             std::max(1e-12, outlierCdf(ratioThreshold)));
+}
+
+std::vector<double> RatioPrior::inlierProbabilities(const std::vector<float>& ratios, double alpha,
+                                                    double scale, double ratioThreshold) const {
+    const double inlierMass = std::max(1e-12, inlierCdf(ratioThreshold, scale));
+    const double outlierMass = std::max(1e-12, outlierCdf(ratioThreshold));
+    std::vector<double> p(ratios.size());
+    for (size_t i = 0; i < ratios.size(); i++)
+        p[i] = inlierProbability(ratios[i], alpha, scale, inlierMass, outlierMass);
+    return p;
 }
 
 InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double ratioThreshold,

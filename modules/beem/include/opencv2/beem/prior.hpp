@@ -65,9 +65,16 @@ public:
     /** P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold and
         both densities conditioned on that. */
     double inlierProbability(double r, double alpha, double scale = 1, double ratioThreshold = 1) const;
+    /** inlierProbability of every ratio at once: the conditioning on r <= @p ratioThreshold is
+        computed once for all of them. */
+    std::vector<double> inlierProbabilities(const std::vector<float>& ratios, double alpha, double scale,
+                                            double ratioThreshold) const;
 
 private:
     double densityFromTable(const std::vector<float>& table, double r) const;
+    // Bayes' rule given the two CDFs at the ratio threshold, which condition the densities.
+    double inlierProbability(double r, double alpha, double scale, double inlierMass,
+                             double outlierMass) const;
     std::vector<float> inliers_, outliers_;          // sorted
     std::vector<float> inlierTable_, outlierTable_;  // KDE tabulated on a fine grid over [0, 1]
 };
