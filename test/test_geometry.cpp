@@ -57,6 +57,28 @@ TEST(BEEM_Solvers, eight_point_recovers_F_from_noise_free_points) {
     }
 }
 
+// Hartley's normalization (mean distance sqrt(2)) of one view.
+Matx33d hartleyNormalization(const std::vector<Point2d>& p) {
+    const double n = (double)p.size();
+    Point2d c(0, 0);
+    for (const Point2d& q : p) c += q * (1.0 / n);
+    double mean = 0;
+    for (const Point2d& q : p) mean += cv::norm(q - c) / n;
+    const double s = std::sqrt(2.0) / mean;
+    return Matx33d(s, 0, -s * c.x, 0, s, -s * c.y, 0, 0, 1);
+}
+
+// The n x 9 design matrix of x2^T F x1 = 0 on the normalized points.
+Mat designMatrix(const std::vector<Point2d>& p1, const std::vector<Point2d>& p2, const Matx33d T[2]) {
+    Mat A((int)p1.size(), 9, CV_64F);
+    for (int i = 0; i < A.rows; i++) {
+        const Vec3d a = T[0] * Vec3d(p1[i].x, p1[i].y, 1), b = T[1] * Vec3d(p2[i].x, p2[i].y, 1);
+        const double row[9] = {b[0] * a[0], b[0] * a[1], b[0], b[1] * a[0], b[1] * a[1], b[1], a[0], a[1], 1};
+        for (int k = 0; k < 9; k++) A.at<double>(i, k) = row[k];
+    }
+    return A;
+}
+
 TEST(BEEM_Solvers, eight_point_is_the_least_squares_solution_on_noisy_points) {
     // Reference: the smallest right singular vector of the normalized design matrix (cv::SVD),
     // without the rank-2 constraint, denormalized.
@@ -70,29 +92,65 @@ TEST(BEEM_Solvers, eight_point_is_the_least_squares_solution_on_noisy_points) {
             p1[i] += Point2d(rng.gaussian(1.0), rng.gaussian(1.0));
             p2[i] += Point2d(rng.gaussian(1.0), rng.gaussian(1.0));
         }
-        Matx33d T[2];
-        const std::vector<Point2d>* views[2] = {&p1, &p2};
-        for (int v = 0; v < 2; v++) {
-            Point2d c(0, 0);
-            for (const Point2d& p : *views[v]) c += p * (1.0 / n);
-            double mean = 0;
-            for (const Point2d& p : *views[v]) mean += cv::norm(p - c) / n;
-            const double s = std::sqrt(2.0) / mean;
-            T[v] = Matx33d(s, 0, -s * c.x, 0, s, -s * c.y, 0, 0, 1);
-        }
-        Mat A(n, 9, CV_64F);
-        for (int i = 0; i < n; i++) {
-            const Vec3d a = T[0] * Vec3d(p1[i].x, p1[i].y, 1), b = T[1] * Vec3d(p2[i].x, p2[i].y, 1);
-            const double row[9] = {b[0] * a[0], b[0] * a[1], b[0], b[1] * a[0], b[1] * a[1], b[1],
-                                   a[0],        a[1],        1};
-            for (int k = 0; k < 9; k++) A.at<double>(i, k) = row[k];
-        }
+        const Matx33d T[2] = {hartleyNormalization(p1), hartleyNormalization(p2)};
         Mat f;
-        SVD::solveZ(A, f);
+        SVD::solveZ(designMatrix(p1, p2, T), f);
         const Matx33d reference = T[1].t() * Matx33d((double*)f.data) * T[0];
         Matx33d F;
         ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, false, F));
         EXPECT_LT(distanceUpToScale(F, reference), 1e-6) << "n=" << n;
+    }
+}
+
+TEST(BEEM_Solvers, eight_point_reaches_the_smallest_singular_value_on_nearly_planar_points) {
+    // Most points on one plane leave several small singular values close together: the solution
+    // vector is then ill-conditioned, but its residual must still be the smallest one, sigma_min.
+    RNG rng(33);
+    for (int trial = 0; trial < 30; trial++) {
+        Rig rig(rng);
+        const int n = 12 + trial % 30, offPlane = 1 + trial % 3;
+        std::vector<Point2d> p1(n), p2(n);
+        for (int i = 0; i < n; i++) {
+            const double x = rng.uniform(-3.0, 3.0), y = rng.uniform(-2.0, 2.0);
+            const double z = i < offPlane ? rng.uniform(5.0, 10.0) : 7.0 + 0.2 * x;
+            rig.project(Vec3d(x, y, z), p1[i], p2[i]);
+            p1[i] += Point2d(rng.gaussian(0.3), rng.gaussian(0.3));
+            p2[i] += Point2d(rng.gaussian(0.3), rng.gaussian(0.3));
+        }
+        const Matx33d T[2] = {hartleyNormalization(p1), hartleyNormalization(p2)};
+        const Mat A = designMatrix(p1, p2, T);
+        Mat w, u, vt;
+        SVD::compute(A, w, u, vt, SVD::FULL_UV);
+        const double sigmaMin = w.rows == 9 ? w.at<double>(8) : 0.0;
+        Matx33d F;
+        ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, false, F)) << "trial " << trial;
+        // Back to the normalized coordinates of the design matrix: Fn = T2^-T F T1^-1.
+        const Matx33d Fn = T[1].inv().t() * F * T[0].inv();
+        Mat f = Mat(Fn).reshape(1, 9).clone();
+        f /= cv::norm(f);
+        const double residual = cv::norm(A * f);
+        EXPECT_LE(residual, sigmaMin * (1 + 1e-6) + 1e-12)
+            << "trial " << trial << ", sigma_min " << sigmaMin << ", next " << w.at<double>(7);
+    }
+}
+
+TEST(BEEM_Solvers, eight_point_rejects_a_two_dimensional_null_space) {
+    // Eight pairs of which two are the same: seven equations, a pencil of solutions, no unique F.
+    RNG rng(8);
+    for (int trial = 0; trial < 10; trial++) {
+        Rig rig(rng);
+        std::vector<Point2d> p1, p2;
+        makePoints(rig, rng, 7, p1, p2);
+        p1.push_back(p1[trial % 7]);
+        p2.push_back(p2[trial % 7]);
+        Matx33d F;
+        EXPECT_EQ(0, fundamentalFromEightPoints(p1, p2, false, F)) << "trial " << trial;
+        // The same seven points and an eighth one in general position do have a unique solution.
+        std::vector<Point2d> q1, q2;
+        makePoints(rig, rng, 1, q1, q2);
+        p1.back() = q1[0];
+        p2.back() = q2[0];
+        EXPECT_EQ(1, fundamentalFromEightPoints(p1, p2, false, F)) << "trial " << trial;
     }
 }
 

@@ -44,6 +44,7 @@ Model BEEMSearch::run(BEEMReport& report) {
     all_.reset(everyone, pin_);
     randomOrder_ = everyone;
     for (int j = 0; j + 1 < n; j++) std::swap(randomOrder_[j], randomOrder_[j + rng.uniform(0, n - j)]);
+    scorer_.setTestOrder(randomOrder_);
 
     Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement);
     BEEMTermination termination(n);
@@ -92,8 +93,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screen && epsilon < 1) {
-                if (!scorer_.sequentialTest(F[m], randomOrder_, epsilon, kSprtBadFraction * epsilon,
-                                            kSprtLogA)) {
+                if (!scorer_.sequentialTest(F[m], epsilon, kSprtBadFraction * epsilon, kSprtLogA)) {
                     report.sprtRejections++;
                     continue;
                 }

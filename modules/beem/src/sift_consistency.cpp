@@ -24,11 +24,11 @@ bool isSiftConsistent(const Matx33d& F, const KeyPoint& k1, const KeyPoint& k2, 
     twoSiftPoints(k1, pointOffset, p1);
     twoSiftPoints(k2, pointOffset, p2);
     const Eigen::Matrix3d E = toEigen(F);
-    if (detail::sampsonSquared(E, p1[0].x, p1[0].y, p2[0].x, p2[0].y) > threshold * threshold) return false;
+    if (!detail::withinSampson(E, p1[0].x, p1[0].y, p2[0].x, p2[0].y, threshold * threshold)) return false;
     // Sizes are diameters; the paper's SIFT scale s is the radius-like sigma, size / 2.
     const double off2 = threshold * threshold * (0.5 * k1.size) * (0.5 * k2.size);
     for (int k = 1; k < 4; k++)
-        if (detail::sampsonSquared(E, p1[k].x, p1[k].y, p2[k].x, p2[k].y) > off2) return false;
+        if (!detail::withinSampson(E, p1[k].x, p1[k].y, p2[k].x, p2[k].y, off2)) return false;
     return true;
 }
 
