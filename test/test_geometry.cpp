@@ -57,14 +57,14 @@ TEST(BEEM_Solvers, eight_point_recovers_F_from_noise_free_points) {
     }
 }
 
-// Hartley's normalization (mean distance sqrt(2)) of one view.
+// Hartley's normalization (RMS distance sqrt(2), as the solver's) of one view.
 Matx33d hartleyNormalization(const std::vector<Point2d>& p) {
     const double n = (double)p.size();
     Point2d c(0, 0);
     for (const Point2d& q : p) c += q * (1.0 / n);
-    double mean = 0;
-    for (const Point2d& q : p) mean += cv::norm(q - c) / n;
-    const double s = std::sqrt(2.0) / mean;
+    double meanSquare = 0;
+    for (const Point2d& q : p) meanSquare += (q - c).dot(q - c) / n;
+    const double s = std::sqrt(2.0 / meanSquare);
     return Matx33d(s, 0, -s * c.x, 0, s, -s * c.y, 0, 0, 1);
 }
 
@@ -131,6 +131,33 @@ TEST(BEEM_Solvers, eight_point_reaches_the_smallest_singular_value_on_nearly_pla
         const double residual = cv::norm(A * f);
         EXPECT_LE(residual, sigmaMin * (1 + 1e-6) + 1e-12)
             << "trial " << trial << ", sigma_min " << sigmaMin << ", next " << w.at<double>(7);
+    }
+}
+
+TEST(BEEM_Solvers, rank2_constraint_is_the_closest_rank2_matrix_in_normalized_coordinates) {
+    // Reference: the linear solution in normalized coordinates with its smallest singular value
+    // zeroed by cv::SVD, then denormalized.
+    RNG rng(44);
+    for (int trial = 0; trial < 40; trial++) {
+        Rig rig(rng);
+        const int n = 8 + trial % 30;
+        std::vector<Point2d> p1, p2;
+        makePoints(rig, rng, n, p1, p2);
+        const double noise = trial % 4 == 0 ? 0.0 : 0.5 * (trial % 4);
+        for (int i = 0; i < n; i++) {
+            p1[i] += Point2d(rng.gaussian(noise), rng.gaussian(noise));
+            p2[i] += Point2d(rng.gaussian(noise), rng.gaussian(noise));
+        }
+        Matx33d linear, rank2;
+        ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, false, linear));
+        ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, true, rank2));
+        const Matx33d T[2] = {hartleyNormalization(p1), hartleyNormalization(p2)};
+        Mat w, u, vt;
+        SVD::compute(Mat(T[1].inv().t() * linear * T[0].inv()), w, u, vt);
+        w.at<double>(2) = 0;
+        const Matx33d reference = T[1].t() * Matx33d(Mat(u * Mat::diag(w) * vt)) * T[0];
+        EXPECT_LT(distanceUpToScale(rank2, reference), 1e-7) << "trial " << trial << ", noise " << noise;
+        EXPECT_LT(std::abs(cv::determinant(rank2 * (1.0 / cv::norm(rank2)))), 1e-9) << "trial " << trial;
     }
 }
 

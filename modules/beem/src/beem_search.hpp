@@ -12,7 +12,8 @@ namespace detail {
 /** The search of Algorithm 1 over the used correspondences C: global exploration (two SIFT
     correspondences drawn by P_in), exploitation, model quality estimation and local exploration
     (a sample of S_best plus one correspondence of C \ S_best), until the stopping criterion of
-    Section VI or the iteration cap. */
+    Section VI or the iteration cap. C must be in a random order: the sequential test of local
+    hypotheses reads it front to back as a random sample. */
 class BEEMSearch {
 public:
     BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
@@ -31,7 +32,6 @@ private:
     WeightedSampler all_, best_, outside_;
     std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
     size_t nextOutside_ = 0;
-    std::vector<int> randomOrder_;  // C shuffled once, for the sequential test
     std::vector<char> inBest_;
 };
 

@@ -145,16 +145,20 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     const Ptr<beem::OutlierSupportDistribution> pom =
         params.outlierSupport ? params.outlierSupport : beem::OutlierSupportDistribution::createDefault();
 
-    // C: the correspondences under the ratio threshold, with their four points and P_in.
+    // C: the correspondences under the ratio threshold, with their four points and P_in, in an
+    // order drawn from the seed, so that the search's sequential test can read C front to back as
+    // a random sample (input order is often spatial: detectors emit keypoints by position).
     std::vector<int> usedIndex;
+    for (size_t i = 0; i < n; i++)
+        if (ratios[i] <= params.ratioThreshold) usedIndex.push_back((int)i);
+    RNG orderRng((uint64)(int64)params.randomSeed ^ 0x9e3779b97f4a7c15ULL);
+    for (size_t j = 0; j + 1 < usedIndex.size(); j++)
+        std::swap(usedIndex[j], usedIndex[j + orderRng.uniform(0, (int)(usedIndex.size() - j))]);
     std::vector<beem::detail::SiftCorrespondence> corr;
-    for (size_t i = 0; i < n; i++) {
-        if (!(ratios[i] <= params.ratioThreshold)) continue;
-        usedIndex.push_back((int)i);
-        const beem::detail::SiftCorrespondence c = beem::detail::makeSiftCorrespondence(
-            keypoints1[i], keypoints2[i], params.threshold, params.pointOffset);
-        corr.push_back(c);
-    }
+    corr.reserve(usedIndex.size());
+    for (int i : usedIndex)
+        corr.push_back(beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i], params.threshold,
+                                                            params.pointOffset));
     report.usedCorrespondences = (int)corr.size();
 
     const beem::InlierRateFit fit =

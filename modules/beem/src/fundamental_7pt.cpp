@@ -11,7 +11,7 @@ namespace detail {
 
 int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]) {
     Normalization t1, t2;
-    if (!computeNormalization(pairs, nullptr, 7, 0, t1) || !computeNormalization(pairs, nullptr, 7, 2, t2))
+    if (!computeNormalizations(pairs, nullptr, 7, t1, t2))
         return 0;
     // Seven points in general position leave a two-dimensional null space, no larger.
     Vector9d f[2];

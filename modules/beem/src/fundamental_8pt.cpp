@@ -11,7 +11,7 @@ int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool en
                    Eigen::Matrix3d& F) {
     if (n < 8) return 0;
     Normalization t1, t2;
-    if (!computeNormalization(pairs, weights, n, 0, t1) || !computeNormalization(pairs, weights, n, 2, t2))
+    if (!computeNormalizations(pairs, weights, n, t1, t2))
         return 0;
     // A unique solution needs a one-dimensional null space of the normal matrix.
     Vector9d f;

@@ -23,39 +23,88 @@ using Vector9d = Eigen::Matrix<double, 9, 1>;
     several times cheaper than a general matrix product, and cheaper than summing the 45 products. */
 inline Matrix9d epipolarNormalMatrix(const PointPair* pairs, const double* weights, int n,
                                      const Normalization& t1, const Normalization& t2) {
-    double acc[6][6] = {{0}};
+    // The 36 sums as 18 pairs, which the compiler keeps in SSE2 registers (Eigen's Vector2d).
+    Eigen::Vector2d acc[6][3];
+    for (int a = 0; a < 6; a++)
+        for (int b = 0; b < 3; b++) acc[a][b].setZero();
     for (int i = 0; i < n; i++) {
         const PointPair& p = pairs[i];
         const double w = weights ? std::max(0.0, weights[i]) : 1.0;
         const double u1 = (p[0] - t1.cx) * t1.s, v1 = (p[1] - t1.cy) * t1.s;
         const double u2 = (p[2] - t2.cx) * t2.s, v2 = (p[3] - t2.cy) * t2.s;
-        const double m1[6] = {u1 * u1, u1 * v1, v1 * v1, u1, v1, 1.0};
+        const Eigen::Vector2d m1[3] = {Eigen::Vector2d(u1 * u1, u1 * v1), Eigen::Vector2d(v1 * v1, u1),
+                                       Eigen::Vector2d(v1, 1.0)};
         const double m2[6] = {w * u2 * u2, w * u2 * v2, w * v2 * v2, w * u2, w * v2, w};
         for (int a = 0; a < 6; a++)
-            for (int b = 0; b < 6; b++) acc[a][b] += m2[a] * m1[b];
+            for (int b = 0; b < 3; b++) acc[a][b] += m2[a] * m1[b];
     }
-    // The monomial of X[i] X[j] (i, j in 0..2) in the order above.
-    static const int monomial[3][3] = {{0, 1, 3}, {1, 2, 4}, {3, 4, 5}};
+    // Entry (r, c) of M is sum number 6 m2 + m1 of acc, with m the monomial of X[i] X[j] in the
+    // order above (0: u^2, 1: u v, 2: v^2, 3: u, 4: v, 5: 1).
+    static const unsigned char sumOf[9][9] = {
+        {0, 1, 3, 6, 7, 9, 18, 19, 21},       {1, 2, 4, 7, 8, 10, 19, 20, 22},
+        {3, 4, 5, 9, 10, 11, 21, 22, 23},     {6, 7, 9, 12, 13, 15, 24, 25, 27},
+        {7, 8, 10, 13, 14, 16, 25, 26, 28},   {9, 10, 11, 15, 16, 17, 27, 28, 29},
+        {18, 19, 21, 24, 25, 27, 30, 31, 33}, {19, 20, 22, 25, 26, 28, 31, 32, 34},
+        {21, 22, 23, 27, 28, 29, 33, 34, 35}};
+    const double* sums = acc[0][0].data();  // the 36 sums, row-major in (m2, m1)
     Matrix9d M;
-    for (int r = 0; r < 9; r++)
-        for (int c = 0; c <= r; c++) M(r, c) = M(c, r) = acc[monomial[r / 3][c / 3]][monomial[r % 3][c % 3]];
+    for (int c = 0; c < 9; c++)
+        for (int r = 0; r < 9; r++) M(r, c) = sums[sumOf[r][c]];
     return M;
 }
 
 /** The closest rank-2 matrix (Frobenius norm) to F: F (I - v v^T), v the right singular vector of
-    the smallest singular value, from the closed-form eigensolver of the 3x3 F^T F. */
+    the smallest singular value, i.e. the eigenvector of the smallest eigenvalue l0 of G = F^T F.
+    Newton's method on G's characteristic cubic, from 0, climbs to l0 without overshooting (all
+    roots are real); the adjugate of G - l0 I then has rank one, and its largest column, a cross
+    product of two rows, is v. This costs a fraction of the trigonometric closed form of a 3x3
+    eigensolver, which the few cases without a clear answer (G - mu I of rank below two: a double
+    smallest eigenvalue, or F = 0) still use. */
 inline Eigen::Matrix3d closestRank2(const Eigen::Matrix3d& F) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-    eig.computeDirect(F.transpose() * F);
-    const Eigen::Vector3d v = eig.eigenvectors().col(0);
+    const Eigen::Matrix3d G = F.transpose() * F;
+    const double c2 = G.trace();
+    const double c1 = G(0, 0) * G(1, 1) - G(0, 1) * G(0, 1) + G(0, 0) * G(2, 2) - G(0, 2) * G(0, 2) +
+                      G(1, 1) * G(2, 2) - G(1, 2) * G(1, 2);
+    const double c0 = G.determinant();
+    double mu = 0;  // p(mu) = mu^3 - c2 mu^2 + c1 mu - c0
+    for (int it = 0; it < 100 && c2 > 0; it++) {
+        const double p = ((mu - c2) * mu + c1) * mu - c0;
+        const double dp = (3 * mu - 2 * c2) * mu + c1;
+        if (!(p < 0) || !(dp > 0)) break;  // at the root, to rounding
+        const double step = -p / dp;
+        mu += step;
+        if (step <= 1e-15 * c2) break;
+    }
+    Eigen::Matrix3d H = G;
+    H.diagonal().array() -= mu;
+    Eigen::Vector3d best = H.row(1).cross(H.row(2)).transpose();
+    double bestNorm = best.squaredNorm();
+    for (int k = 0; k < 2; k++) {
+        const Eigen::Vector3d c = k == 0 ? H.row(2).cross(H.row(0)) : H.row(0).cross(H.row(1));
+        const double norm = c.squaredNorm();
+        if (norm > bestNorm) {
+            best = c;
+            bestNorm = norm;
+        }
+    }
+    Eigen::Vector3d v;
+    // Rank two means the largest cross product is of the order of the product of the two larger
+    // eigenvalues; far below that, the direction is rounding noise.
+    if (bestNorm > 1e-20 * c2 * c2 * c2 * c2 && std::isfinite(bestNorm)) {
+        v = best / std::sqrt(bestNorm);
+    } else {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+        eig.computeDirect(G);
+        v = eig.eigenvectors().col(0);
+    }
     return F - (F * v) * v.transpose();
 }
 
 /** An orthonormal basis of the @p dimension-dimensional (near-)null space of the symmetric positive
     semi-definite M (dimension 1 or 2). Only two facts about the spectrum are needed: how many
     eigenvalues are near zero (more than @p dimension: the fit is degenerate, return false) and a
-    value just below the smallest. Both come from M's tridiagonal form (a Sturm count, then Newton's
-    method), which costs a fraction of an eigensolver. Inverse iteration with that shift converges
+    value just below the smallest. Both come from M's tridiagonal form (a Sturm count, then
+    Laguerre's method), which costs a fraction of an eigensolver. Inverse iteration with that shift converges
     in two steps, and on the tridiagonal form each step is O(9); the reflections then map the basis
     back. (Unshifted inverse iteration was tried and was slower: on noisy samples the next
     eigenvalue is too close to the smallest for it to converge in a few steps.) */
@@ -65,28 +114,30 @@ inline bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis) {
     if (!(scale > 0) || !std::isfinite(scale)) return false;
     if (T.countBelow(1e-14 * scale) > dimension) return false;  // rounding leaves ~1e-16 of it
     const double sigma = T.smallestLowerBound(1e-3, scale) - 1e-15 * scale;
-    const double tiny = 1e-300;
+    const Tridiagonal9::Shifted shifted = T.factorShifted(sigma, 1e-300);
     double x[9], y[9];
     for (int i = 0; i < 9; i++) {  // a fixed, irregular start that no null space is orthogonal to
         x[i] = 1.0 + 0.1 * i - 0.013 * i * i;
         y[i] = (i % 2 ? -1.0 : 1.0) * (0.5 + 0.07 * i);
     }
     for (int iteration = 0; iteration < 2; iteration++) {
-        T.solveShifted(sigma, tiny, x);
+        Tridiagonal9::solve(shifted, x);
         double nx = 0;
         for (int i = 0; i < 9; i++) nx += x[i] * x[i];
         nx = std::sqrt(nx);
         if (!(nx > 0) || !std::isfinite(nx)) return false;
-        for (int i = 0; i < 9; i++) x[i] /= nx;
+        const double invX = 1.0 / nx;
+        for (int i = 0; i < 9; i++) x[i] *= invX;
         if (dimension == 2) {
-            T.solveShifted(sigma, tiny, y);
+            Tridiagonal9::solve(shifted, y);
             double xy = 0, ny = 0;
             for (int i = 0; i < 9; i++) xy += x[i] * y[i];
             for (int i = 0; i < 9; i++) y[i] -= xy * x[i];
             for (int i = 0; i < 9; i++) ny += y[i] * y[i];
             ny = std::sqrt(ny);
             if (!(ny > 0) || !std::isfinite(ny)) return false;
-            for (int i = 0; i < 9; i++) y[i] /= ny;
+            const double invY = 1.0 / ny;
+            for (int i = 0; i < 9; i++) y[i] *= invY;
         }
     }
     T.toOriginalBasis(x, basis[0]);

@@ -11,7 +11,8 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-/** Hartley's normalization: translate to the centroid, scale to a mean distance of sqrt(2). */
+/** Hartley's normalization: translate to the centroid, scale to a root-mean-square distance of
+    sqrt(2) (the mean distance would need a square root per point). */
 struct Normalization {
     double cx = 0, cy = 0, s = 1;
     Eigen::Matrix3d matrix() const {
@@ -21,28 +22,34 @@ struct Normalization {
     }
 };
 
-/** Normalization of one view of the pairs (offset 0: first view, 2: second view). */
-inline bool computeNormalization(const PointPair* pairs, const double* weights, int n, int offset,
-                                 Normalization& t) {
-    double sw = 0, sx = 0, sy = 0;
+/** The normalizations of both views of the (optionally weighted) pairs; false when a view has no
+    weight or no spread. */
+inline bool computeNormalizations(const PointPair* pairs, const double* weights, int n, Normalization& t1,
+                                  Normalization& t2) {
+    double sw = 0, s[4] = {0, 0, 0, 0};
     for (int i = 0; i < n; i++) {
         const double w = weights ? weights[i] : 1.0;
         sw += w;
-        sx += w * pairs[i][offset];
-        sy += w * pairs[i][offset + 1];
+        for (int k = 0; k < 4; k++) s[k] += w * pairs[i][k];
     }
     if (!(sw > 0)) return false;
-    t.cx = sx / sw;
-    t.cy = sy / sw;
-    double sd = 0;
+    t1.cx = s[0] / sw;
+    t1.cy = s[1] / sw;
+    t2.cx = s[2] / sw;
+    t2.cy = s[3] / sw;
+    double d1 = 0, d2 = 0;
     for (int i = 0; i < n; i++) {
         const double w = weights ? weights[i] : 1.0;
-        const double dx = pairs[i][offset] - t.cx, dy = pairs[i][offset + 1] - t.cy;
-        sd += w * std::sqrt(dx * dx + dy * dy);
+        const double dx1 = pairs[i][0] - t1.cx, dy1 = pairs[i][1] - t1.cy;
+        const double dx2 = pairs[i][2] - t2.cx, dy2 = pairs[i][3] - t2.cy;
+        d1 += w * (dx1 * dx1 + dy1 * dy1);
+        d2 += w * (dx2 * dx2 + dy2 * dy2);
     }
-    sd /= sw;
-    if (!(sd > 1e-12)) return false;
-    t.s = std::sqrt(2.0) / sd;
+    d1 /= sw;
+    d2 /= sw;
+    if (!(d1 > 1e-24) || !(d2 > 1e-24)) return false;
+    t1.s = std::sqrt(2.0 / d1);
+    t2.s = std::sqrt(2.0 / d2);
     return true;
 }
 

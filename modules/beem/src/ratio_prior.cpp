@@ -186,7 +186,8 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
     };
 
     best = fit(1.0);
-    if (adaptScale) {
+    const double noise = 0.4 / std::sqrt((double)used.size());
+    if (adaptScale && best.residual > noise) {
         // The inlier density is stretched over [1/2, 2]; a stretched fit is kept only when the
         // learned one is off by more than the sampling noise of an empirical CDF of this many ratios
         // (RMS about 0.3 / sqrt(n) on data drawn from the learned mixture) and the stretch removes
@@ -197,8 +198,7 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
             InlierRateFit f = fit(scale);
             if (f.residual < stretched.residual) stretched = f;
         }
-        const double noise = 0.4 / std::sqrt((double)used.size());
-        if (best.residual > noise && stretched.residual < 0.6 * best.residual) best = stretched;
+        if (stretched.residual < 0.6 * best.residual) best = stretched;
     }
     return best;
 }

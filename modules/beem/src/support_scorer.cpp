@@ -8,28 +8,12 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold)
-    : corr_(corr), thr2_(threshold * threshold) {
-    const size_t n = corr.size();
-    x1_.resize(n);
-    y1_.resize(n);
-    x2_.resize(n);
-    y2_.resize(n);
-    for (size_t i = 0; i < n; i++) {
-        x1_[i] = corr[i].x1[0];
-        y1_[i] = corr[i].y1[0];
-        x2_[i] = corr[i].x2[0];
-        y2_[i] = corr[i].y2[0];
-    }
-}
-
 namespace {
-/** The centre test of correspondences [0, n) of the arrays: margin[i] = thr2 g - r^2 is >= 0 when
-    the squared Sampson distance r^2 / g is at most thr2 (a NaN fails). The loop has no branch and
-    writes doubles, so that the compiler vectorises it with SSE2 (with a byte per verdict, GCC 12
-    does not). */
-void centreTests(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
-                 const double* y2, int n, double thr2, double* margin) {
+/** margin[j] = thr2 g - r^2 for point j of the arrays: >= 0 when its squared Sampson distance
+    r^2 / g is at most thr2 (a NaN fails). The loop has no branch and writes doubles, so that the
+    compiler vectorises it with SSE2 (with a byte per verdict, GCC 12 does not). */
+void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
+                    const double* y2, int n, double thr2, double* margin) {
     const double f00 = F(0, 0), f01 = F(0, 1), f02 = F(0, 2), f10 = F(1, 0), f11 = F(1, 1), f12 = F(1, 2);
     const double f20 = F(2, 0), f21 = F(2, 1), f22 = F(2, 2);
     for (int i = 0; i < n; i++) {
@@ -45,51 +29,75 @@ void centreTests(const Eigen::Matrix3d& F, const double* x1, const double* y1, c
 }
 }  // namespace
 
-bool SupportScorer::extraPointsConsistent(const Eigen::Matrix3d& F, int i) const {
-    const SiftCorrespondence& c = corr_[i];
-    for (int k = 1; k < 4; k++)
-        if (!withinSampson(F, c.x1[k], c.y1[k], c.x2[k], c.y2[k], c.offThreshold2)) return false;
-    return true;
+SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold)
+    : n_((int)corr.size()), thr2_(threshold * threshold) {
+    for (int k = 0; k < 4; k++) {
+        x1_[k].resize(n_);
+        y1_[k].resize(n_);
+        x2_[k].resize(n_);
+        y2_[k].resize(n_);
+        for (int i = 0; i < n_; i++) {
+            x1_[k][i] = corr[i].x1[k];
+            y1_[k][i] = corr[i].y1[k];
+            x2_[k][i] = corr[i].x2[k];
+            y2_[k][i] = corr[i].y2[k];
+        }
+    }
+    offThreshold2_.resize(n_);
+    for (int i = 0; i < n_; i++) offThreshold2_[i] = corr[i].offThreshold2;
+}
+
+void SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, unsigned char* ok) const {
+    double margin[kBlock];
+    sampsonMargins(F, &x1_[0][start], &y1_[0][start], &x2_[0][start], &y2_[0][start], count, thr2_, margin);
+    // The centres that passed, gathered without branches; their other three points are then all
+    // tested, which costs less than the mispredicted exits of testing them one by one.
+    int passed[kBlock], m = 0;
+    for (int j = 0; j < count; j++) {
+        ok[j] = 0;
+        passed[m] = start + j;
+        m += margin[j] >= 0;
+    }
+    const double f00 = F(0, 0), f01 = F(0, 1), f02 = F(0, 2), f10 = F(1, 0), f11 = F(1, 1), f12 = F(1, 2);
+    const double f20 = F(2, 0), f21 = F(2, 1), f22 = F(2, 2);
+    for (int t = 0; t < m; t++) {
+        const int i = passed[t];
+        bool all = true;
+        for (int k = 1; k < 4; k++) {
+            const double x1 = x1_[k][i], y1 = y1_[k][i], x2 = x2_[k][i], y2 = y2_[k][i];
+            const double a = f00 * x1 + f01 * y1 + f02;
+            const double b = f10 * x1 + f11 * y1 + f12;
+            const double c = f20 * x1 + f21 * y1 + f22;
+            const double d = f00 * x2 + f10 * y2 + f20;
+            const double e = f01 * x2 + f11 * y2 + f21;
+            const double r = x2 * a + y2 * b + c;
+            all &= r * r <= offThreshold2_[i] * (a * a + b * b + d * d + e * e);
+        }
+        ok[i - start] = (unsigned char)all;
+    }
 }
 
 bool SupportScorer::consistent(const Eigen::Matrix3d& F, int i) const {
-    return withinSampson(F, x1_[i], y1_[i], x2_[i], y2_[i], thr2_) && extraPointsConsistent(F, i);
+    if (!withinSampson(F, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_)) return false;
+    for (int k = 1; k < 4; k++)
+        if (!withinSampson(F, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i])) return false;
+    return true;
 }
 
 int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) const {
     if (members) members->clear();
-    const int n = (int)x1_.size();
     int count = 0;
-    // Blocks of centre tests, then the extra points of the few centres that passed.
-    const int block = 64;
-    double margin[block];
-    for (int start = 0; start < n; start += block) {
-        const int end = std::min(n, start + block);
-        centreTests(F, &x1_[start], &y1_[start], &x2_[start], &y2_[start], end - start, thr2_, margin);
-        for (int i = start; i < end; i++) {
-            if (!(margin[i - start] >= 0) || !extraPointsConsistent(F, i)) continue;
+    unsigned char ok[kBlock];
+    for (int start = 0; start < n_; start += kBlock) {
+        const int size = std::min(kBlock, n_ - start);
+        verdicts(F, start, size, ok);
+        for (int j = 0; j < size; j++) {
+            if (!ok[j]) continue;
             count++;
-            if (members) members->push_back(i);
+            if (members) members->push_back(start + j);
         }
     }
     return count;
-}
-
-void SupportScorer::setTestOrder(const std::vector<int>& order) {
-    order_ = order;
-    const size_t n = order.size();
-    ox1_.resize(n);
-    oy1_.resize(n);
-    ox2_.resize(n);
-    oy2_.resize(n);
-    for (size_t j = 0; j < n; j++) {
-        const int i = order[j];
-        CV_DbgAssert(0 <= i && i < (int)x1_.size());
-        ox1_[j] = x1_[i];
-        oy1_[j] = y1_[i];
-        ox2_[j] = x2_[i];
-        oy2_[j] = y2_[i];
-    }
 }
 
 bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, double delta,
@@ -97,16 +105,14 @@ bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, dou
     const double consistentWeight = std::log(delta / epsilon);
     const double inconsistentWeight = std::log((1 - delta) / (1 - epsilon));
     double evidence = 0;  // log-likelihood ratio of "bad" over "good"
-    const int n = (int)order_.size();
-    // The test decides after tens of correspondences: blocks this small waste few centre tests.
+    // The test decides after tens of correspondences: blocks this small waste few tests.
     const int block = 16;
-    double margin[block];
-    for (int start = 0; start < n; start += block) {
-        const int end = std::min(n, start + block);
-        centreTests(F, &ox1_[start], &oy1_[start], &ox2_[start], &oy2_[start], end - start, thr2_, margin);
-        for (int j = start; j < end; j++) {
-            const bool ok = margin[j - start] >= 0 && extraPointsConsistent(F, order_[j]);
-            evidence += ok ? consistentWeight : inconsistentWeight;
+    unsigned char ok[block];
+    for (int start = 0; start < n_; start += block) {
+        const int size = std::min(block, n_ - start);
+        verdicts(F, start, size, ok);
+        for (int j = 0; j < size; j++) {
+            evidence += ok[j] ? consistentWeight : inconsistentWeight;
             if (evidence >= logA) return false;
             if (evidence <= -logA) return true;
         }

@@ -19,37 +19,20 @@ struct Tridiagonal9 {
 
     explicit Tridiagonal9(const Eigen::Matrix<double, 9, 9>& M) {
         double a[9][9];
-        for (int r = 0; r < 9; r++)
-            for (int c = 0; c < 9; c++) a[r][c] = M(r, c);
-        for (int k = 0; k < 7; k++) {
-            // The reflection H = I - beta v v^T maps a[k+1..8][k] onto a multiple of the first axis.
-            double* v = v_[k];
-            beta_[k] = 0;
-            double norm2 = 0;
-            for (int i = k + 1; i < 9; i++) norm2 += a[i][k] * a[i][k];
-            const double alpha = a[k + 1][k] >= 0 ? -std::sqrt(norm2) : std::sqrt(norm2);
-            for (int i = 0; i <= k; i++) v[i] = 0;
-            v[k + 1] = a[k + 1][k] - alpha;
-            for (int i = k + 2; i < 9; i++) v[i] = a[i][k];
-            const double vnorm2 = norm2 - a[k + 1][k] * a[k + 1][k] + v[k + 1] * v[k + 1];
-            if (!(vnorm2 > 0)) continue;  // already tridiagonal in this column
-            const double beta = 2.0 / vnorm2;
-            beta_[k] = beta;
-            // A <- H A H = A - v w^T - w v^T with p = beta A v, w = p - (beta / 2) (p^T v) v.
-            double p[9] = {0}, w[9] = {0};
-            double pv = 0;
-            for (int i = k; i < 9; i++) {
-                double s = 0;
-                for (int j = k + 1; j < 9; j++) s += a[i][j] * v[j];
-                p[i] = beta * s;
-            }
-            for (int i = k + 1; i < 9; i++) pv += p[i] * v[i];
-            for (int i = k; i < 9; i++) w[i] = p[i] - 0.5 * beta * pv * v[i];
-            for (int i = k; i < 9; i++)
-                for (int j = k; j < 9; j++) a[i][j] -= v[i] * w[j] + w[i] * v[j];
-        }
-        for (int i = 0; i < 9; i++) d[i] = a[i][i];
-        for (int i = 0; i < 8; i++) e[i] = a[i + 1][i];
+        for (int c = 0; c < 9; c++)
+            for (int r = 0; r < 9; r++) a[r][c] = M(r, c);
+        // One step per column, each with its loop bounds fixed at compile time so that the
+        // compiler unrolls and schedules it: the reduction is a chain of dependent steps.
+        reflect<0>(a);
+        reflect<1>(a);
+        reflect<2>(a);
+        reflect<3>(a);
+        reflect<4>(a);
+        reflect<5>(a);
+        reflect<6>(a);
+        d[7] = a[7][7];
+        d[8] = a[8][8];
+        e[7] = a[8][7];
     }
 
     /** Number of eigenvalues below sigma (the negative pivots of T - sigma I, Sturm). */
@@ -76,50 +59,69 @@ struct Tridiagonal9 {
     /** A lower bound of the smallest eigenvalue of a positive semi-definite matrix within relative
         @p tolerance of it, for a matrix whose eigenvalues are at most about @p scale; an eigenvalue
         at rounding level gives a bound just below zero.
-        Newton's method on det(T - x I), started below the smallest root of this polynomial with
-        real roots, climbs to that root without overshooting it: its step 1 / sum_i 1 / (l_i - x)
-        lies between (l_0 - x) / 9 and l_0 - x. That bounds the remaining distance by eight steps,
-        which gives the stopping rule. When l_0 is well separated (a good fit) one or two steps
-        suffice, against the dozens of a bisection over the range the eigenvalue can lie in. */
+        Laguerre's method on det(T - x I), started below the smallest root of this polynomial with
+        real roots, climbs to that root without overshooting it, and converges cubically even when
+        the next eigenvalues are close (a nearly degenerate sample), where Newton's method crawls.
+        With S1 = sum_i 1 / (l_i - x) the remaining distance lies between 1 / S1 and 9 / S1, which
+        gives the stopping rule. */
     double smallestLowerBound(double tolerance, double scale) const {
         const double floor = 1e-15 * scale;
         if (countBelow(floor) > 0) return -floor;
         double x = 0;
-        for (int it = 0; it < 100; it++) {
-            // The pivots q_i of T - x I and their derivatives in x give
-            // sum_i 1 / (l_i - x) = -d/dx log det(T - x I) = -sum_i q_i' / q_i.
-            double q = d[0] - x, dq = -1, sum = -dq / q;
+        for (int it = 0; it < 50; it++) {
+            // From the pivots q_i of T - x I and their first two derivatives in x:
+            // S1 = -(log det)' = -sum q_i' / q_i and S2 = -(log det)'' = sum (q_i'^2 - q_i'' q_i) / q_i^2.
+            double q = d[0] - x, dq = -1, ddq = 0;
+            double r = 1.0 / q;
+            double s1 = -dq * r, s2 = dq * dq * r * r;
             for (int i = 1; i < 9; i++) {
-                const double r = 1.0 / q, c = e[i - 1] * e[i - 1];
-                dq = -1 + c * dq * r * r;
-                q = (d[i] - x) - c * r;
+                const double c = e[i - 1] * e[i - 1];
+                const double cr = c * r, crr = cr * r;
+                const double ddqNext = crr * (ddq - 2 * dq * dq * r);
+                const double dqNext = -1 + crr * dq;
+                q = (d[i] - x) - cr;
                 if (!(q > 0)) return x;  // rounding reached the eigenvalue
-                sum -= dq / q;
+                dq = dqNext;
+                ddq = ddqNext;
+                r = 1.0 / q;
+                s1 -= dq * r;
+                s2 += (dq * dq - ddq * q) * r * r;
             }
-            const double step = 1.0 / sum;
+            if (!(s1 > 0) || !std::isfinite(s1)) return x;
+            if (9 <= tolerance * x * s1) break;  // lambda_0 - x <= 9 / S1 <= tolerance x
+            const double root = std::sqrt(std::max(0.0, 8 * (9 * s2 - s1 * s1)));
+            const double step = 9 / (s1 + root);
             if (!(step > 0) || !std::isfinite(step)) return x;
             x += step;
-            if (8 * step <= tolerance * x) break;
         }
         return x;
     }
 
-    /** Solves (T - sigma I) y = b in place (b becomes y) by the LDL^T factorization of the
-        tridiagonal matrix: O(9) where a dense solve would be O(9^3). A pivot that vanishes, which
-        a shift at an eigenvalue to rounding can cause, is replaced by a tiny one: inverse iteration
-        only needs the direction of y, which such a pivot makes dominant, as it should. */
-    void solveShifted(double sigma, double tiny, double* b) const {
-        double q[9], l[8];
-        q[0] = d[0] - sigma;
-        if (std::abs(q[0]) < tiny) q[0] = tiny;
+    /** The LDL^T factorization of T - sigma I, for solve(): O(9) where a dense one is O(9^3). A
+        pivot that vanishes, which a shift at an eigenvalue to rounding can cause, is replaced by a
+        tiny one: inverse iteration only needs the direction of the solution, which such a pivot
+        makes dominant, as it should. */
+    struct Shifted {
+        double inverse[9], l[8];  // 1 / the pivots, and L's subdiagonal
+    };
+    Shifted factorShifted(double sigma, double tiny) const {
+        Shifted f;
+        double q = d[0] - sigma;
+        if (std::abs(q) < tiny) q = tiny;
+        f.inverse[0] = 1.0 / q;
         for (int i = 1; i < 9; i++) {
-            l[i - 1] = e[i - 1] / q[i - 1];
-            q[i] = (d[i] - sigma) - l[i - 1] * e[i - 1];
-            if (std::abs(q[i]) < tiny) q[i] = tiny;
+            f.l[i - 1] = e[i - 1] * f.inverse[i - 1];
+            q = (d[i] - sigma) - f.l[i - 1] * e[i - 1];
+            if (std::abs(q) < tiny) q = tiny;
+            f.inverse[i] = 1.0 / q;
         }
-        for (int i = 1; i < 9; i++) b[i] -= l[i - 1] * b[i - 1];
-        for (int i = 0; i < 9; i++) b[i] /= q[i];
-        for (int i = 7; i >= 0; i--) b[i] -= l[i] * b[i + 1];
+        return f;
+    }
+    /** Solves (T - sigma I) y = b in place (b becomes y). */
+    static void solve(const Shifted& f, double* b) {
+        for (int i = 1; i < 9; i++) b[i] -= f.l[i - 1] * b[i - 1];
+        for (int i = 0; i < 9; i++) b[i] *= f.inverse[i];
+        for (int i = 7; i >= 0; i--) b[i] -= f.l[i] * b[i + 1];
     }
 
     /** Maps a vector of the tridiagonal basis back to the original one: x = H_0 H_1 ... H_6 y. */
@@ -137,6 +139,44 @@ struct Tridiagonal9 {
     }
 
 private:
+    /** The reflection H = I - beta v v^T that maps a[k+1..8][k] onto a multiple of the first axis,
+        applied to the trailing block: A <- H A H = A - v w^T - w v^T with p = beta A v and
+        w = p - (beta / 2) (p^T v) v. Row and column k are not updated: d[k] and e[k] are read
+        from them first (H leaves a[k][k] alone and maps the subcolumn onto alpha e_1). */
+    template <int k>
+    void reflect(double (&a)[9][9]) {
+        double* v = v_[k];
+        double norm2 = 0;
+        for (int i = k + 1; i < 9; i++) norm2 += a[i][k] * a[i][k];
+        const double head = a[k + 1][k];
+        const double alpha = head >= 0 ? -std::sqrt(norm2) : std::sqrt(norm2);
+        d[k] = a[k][k];
+        for (int i = 0; i <= k; i++) v[i] = 0;
+        v[k + 1] = head - alpha;
+        for (int i = k + 2; i < 9; i++) v[i] = a[i][k];
+        const double vnorm2 = norm2 - head * head + v[k + 1] * v[k + 1];
+        if (!(vnorm2 > 0)) {  // already tridiagonal in this column
+            beta_[k] = 0;
+            e[k] = head;
+            return;
+        }
+        e[k] = alpha;
+        const double beta = 2.0 / vnorm2;
+        beta_[k] = beta;
+        double p[9], w[9];
+        for (int i = k + 1; i < 9; i++) {
+            double sum = 0;
+            for (int j = k + 1; j < 9; j++) sum += a[i][j] * v[j];
+            p[i] = beta * sum;
+        }
+        double pv = 0;
+        for (int i = k + 1; i < 9; i++) pv += p[i] * v[i];
+        const double half = 0.5 * beta * pv;
+        for (int i = k + 1; i < 9; i++) w[i] = p[i] - half * v[i];
+        for (int i = k + 1; i < 9; i++)
+            for (int j = k + 1; j < 9; j++) a[i][j] -= v[i] * w[j] + w[i] * v[j];
+    }
+
     double v_[7][9], beta_[7];  // the Householder reflections, I - beta v v^T
 };
 

@@ -9,34 +9,61 @@ namespace detail {
 
 void WeightedSampler::reset(const std::vector<int>& items, const std::vector<double>& weights) {
     items_ = items;
-    cumulative_.resize(items_.size());
+    const int n = (int)items_.size();
+    const uint64 whole = (uint64)1 << 32;
+    threshold_.assign(n, whole);
+    alias_.resize(n);
+    for (int i = 0; i < n; i++) alias_[i] = i;
+    mark_.assign(n, 0);
+    epoch_ = 0;
     double sum = 0;
-    for (size_t i = 0; i < items_.size(); i++) {
-        sum += std::max(0.0, weights[items_[i]]);
-        cumulative_[i] = sum;
+    for (int i = 0; i < n; i++) sum += std::max(0.0, weights[items_[i]]);
+    if (!(sum > 0) || !std::isfinite(sum)) return;  // all weights zero: sample uniformly
+    // Every position holds mass 1 of the n scaled weights: its own share, topped up from one item
+    // that has more than 1.
+    std::vector<double> scaled(n);
+    std::vector<int> small, large;
+    for (int i = 0; i < n; i++) {
+        scaled[i] = std::max(0.0, weights[items_[i]]) * n / sum;
+        (scaled[i] < 1.0 ? small : large).push_back(i);
     }
-    if (!(sum > 0))  // all weights zero: sample uniformly
-        for (size_t i = 0; i < items_.size(); i++) cumulative_[i] = (double)(i + 1);
+    while (!small.empty() && !large.empty()) {
+        const int s = small.back(), l = large.back();
+        small.pop_back();
+        threshold_[s] = (uint64)(scaled[s] * (double)whole);
+        alias_[s] = l;
+        scaled[l] -= 1.0 - scaled[s];
+        if (scaled[l] < 1.0) {
+            large.pop_back();
+            small.push_back(l);
+        }
+    }
+    // What is left holds mass 1 up to rounding, and keeps its whole threshold.
 }
 
-void WeightedSampler::draw(RNG& rng, int k, std::vector<int>& out) const {
+void WeightedSampler::draw(RNG& rng, int k, std::vector<int>& out) {
     const int n = (int)items_.size();
     CV_DbgAssert(k <= n);
-    const size_t start = out.size();
-    const double total = n ? cumulative_.back() : 0;
-    int attempts = 0;
-    while ((int)(out.size() - start) < k) {
+    if (++epoch_ == 0) {  // the marks wrapped around: clear them
+        std::fill(mark_.begin(), mark_.end(), 0u);
+        epoch_ = 1;
+    }
+    int drawn = 0, attempts = 0;
+    while (drawn < k) {
         int pos;
         if (attempts++ < 20 * k + 20) {
-            const double u = rng.uniform(0.0, total);
-            pos = (int)(std::upper_bound(cumulative_.begin(), cumulative_.end(), u) - cumulative_.begin());
-            pos = std::min(pos, n - 1);
+            // The high half of r * n is a uniform position, the low half a uniform fraction.
+            const uint64 r = (uint64)rng.next() * (uint64)n;
+            const int i = (int)(r >> 32);
+            pos = (r & 0xffffffffu) < threshold_[i] ? i : alias_[i];
         } else {
             // A few items hold nearly all the weight: fill the rest uniformly.
             pos = rng.uniform(0, n);
         }
-        const int item = items_[pos];
-        if (std::find(out.begin() + start, out.end(), item) == out.end()) out.push_back(item);
+        if (mark_[pos] == epoch_) continue;
+        mark_[pos] = epoch_;
+        out.push_back(items_[pos]);
+        drawn++;
     }
 }
 

@@ -77,10 +77,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** Iterations minimising the Sampson error of the final rank-2 refit. Default 5. */
     CV_PROP_RW int refineIterations;
     /** Once P_q = 1, screen each local-exploration hypothesis with a sequential probability ratio
-        test (Wald; the SPRT of Chum and Matas) of its support rate against S_best's before scoring
-        it on all correspondences. A hypothesis that would enlarge S_best is rejected with
-        probability at most 1/1000, and most of the |C| - |S_best| samples of the final phase are
-        decided after a few correspondences instead of |C|. Default true. */
+        test (Wald; the SPRT of Chum and Matas) of its support rate against the bar of exploitation
+        (the largest support local exploration has found) before scoring it on all
+        correspondences. A hypothesis that would pass the bar is rejected with probability at most
+        1/1000, and most of the |C| - |S_best| samples of the final phase are decided after a few
+        correspondences instead of |C|. Default true. */
     CV_PROP_RW bool screenLocalHypotheses;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
