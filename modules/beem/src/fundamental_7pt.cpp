@@ -11,8 +11,7 @@ namespace detail {
 
 int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]) {
     Normalization t1, t2;
-    if (!computeNormalizations(pairs, nullptr, 7, t1, t2))
-        return 0;
+    if (!computeNormalizations(pairs, nullptr, 7, t1, t2)) return 0;
     // Seven points in general position leave a two-dimensional null space, no larger.
     Vector9d f[2];
     if (!nullSpace(epipolarNormalMatrix(pairs, nullptr, 7, t1, t2), 2, f)) return 0;

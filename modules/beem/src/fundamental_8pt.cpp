@@ -7,15 +7,11 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool enforceRank2,
-                   Eigen::Matrix3d& F) {
-    if (n < 8) return 0;
-    Normalization t1, t2;
-    if (!computeNormalizations(pairs, weights, n, t1, t2))
-        return 0;
+int fundamentalFromNormalMatrix(const Matrix9d& M, const Normalization& t1, const Normalization& t2,
+                                bool enforceRank2, Eigen::Matrix3d& F) {
     // A unique solution needs a one-dimensional null space of the normal matrix.
     Vector9d f;
-    if (!nullSpace(epipolarNormalMatrix(pairs, weights, n, t1, t2), 1, &f)) return 0;
+    if (!nullSpace(M, 1, &f)) return 0;
     Eigen::Matrix3d Fn;
     Fn << f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7), f(8);
     if (enforceRank2) Fn = closestRank2(Fn);
@@ -24,6 +20,15 @@ int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool en
     if (!(norm > 0) || !std::isfinite(norm)) return 0;
     F /= norm;
     return 1;
+}
+
+int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool enforceRank2,
+                   Eigen::Matrix3d& F) {
+    if (n < 8) return 0;
+    Normalization t1, t2;
+    if (!computeNormalizations(pairs, weights, n, t1, t2)) return 0;
+    return fundamentalFromNormalMatrix(epipolarNormalMatrix(pairs, weights, n, t1, t2), t1, t2, enforceRank2,
+                                       F);
 }
 
 }  // namespace detail

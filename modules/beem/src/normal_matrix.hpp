@@ -16,41 +16,54 @@ namespace detail {
 using Matrix9d = Eigen::Matrix<double, 9, 9>;
 using Vector9d = Eigen::Matrix<double, 9, 1>;
 
-/** A^T W A of the epipolar constraint rows a_i = (u2 u1, u2 v1, u2, v2 u1, v2 v1, v2, u1, v1, 1) of the
-    normalized pairs. Entry (r, c) is a sum of X2[r/3] X2[c/3] X1[r%3] X1[c%3] with X = (u, v, 1),
-    so the 45 distinct entries are built from 36 sums of a second-view monomial (u2^2, u2 v2, v2^2,
-    u2, v2, 1) times a first-view one: for the 10 to 60 rows of a sample this accumulation is
-    several times cheaper than a general matrix product, and cheaper than summing the 45 products. */
-inline Matrix9d epipolarNormalMatrix(const PointPair* pairs, const double* weights, int n,
-                                     const Normalization& t1, const Normalization& t2) {
+/** The sums that make up A^T W A for the epipolar constraint rows
+    a_i = (u2 u1, u2 v1, u2, v2 u1, v2 v1, v2, u1, v1, 1) of normalized pairs. Entry (r, c) is a sum
+    of X2[r/3] X2[c/3] X1[r%3] X1[c%3] with X = (u, v, 1), so its 45 distinct entries are built from
+    36 sums of a second-view monomial (u2^2, u2 v2, v2^2, u2, v2, 1) times a first-view one: for the
+    10 to 60 rows of a sample this is several times cheaper than a general matrix product, and
+    cheaper than summing the 45 products. Rows can also be taken out again (weight -1). */
+struct EpipolarMoments {
     // The 36 sums as 18 pairs, which the compiler keeps in SSE2 registers (Eigen's Vector2d).
     Eigen::Vector2d acc[6][3];
-    for (int a = 0; a < 6; a++)
-        for (int b = 0; b < 3; b++) acc[a][b].setZero();
-    for (int i = 0; i < n; i++) {
-        const PointPair& p = pairs[i];
-        const double w = weights ? std::max(0.0, weights[i]) : 1.0;
-        const double u1 = (p[0] - t1.cx) * t1.s, v1 = (p[1] - t1.cy) * t1.s;
-        const double u2 = (p[2] - t2.cx) * t2.s, v2 = (p[3] - t2.cy) * t2.s;
+
+    EpipolarMoments() {
+        for (int a = 0; a < 6; a++)
+            for (int b = 0; b < 3; b++) acc[a][b].setZero();
+    }
+    void add(double u1, double v1, double u2, double v2, double w) {
         const Eigen::Vector2d m1[3] = {Eigen::Vector2d(u1 * u1, u1 * v1), Eigen::Vector2d(v1 * v1, u1),
                                        Eigen::Vector2d(v1, 1.0)};
         const double m2[6] = {w * u2 * u2, w * u2 * v2, w * v2 * v2, w * u2, w * v2, w};
         for (int a = 0; a < 6; a++)
             for (int b = 0; b < 3; b++) acc[a][b] += m2[a] * m1[b];
     }
-    // Entry (r, c) of M is sum number 6 m2 + m1 of acc, with m the monomial of X[i] X[j] in the
-    // order above (0: u^2, 1: u v, 2: v^2, 3: u, 4: v, 5: 1).
-    static const unsigned char sumOf[9][9] = {
-        {0, 1, 3, 6, 7, 9, 18, 19, 21},       {1, 2, 4, 7, 8, 10, 19, 20, 22},
-        {3, 4, 5, 9, 10, 11, 21, 22, 23},     {6, 7, 9, 12, 13, 15, 24, 25, 27},
-        {7, 8, 10, 13, 14, 16, 25, 26, 28},   {9, 10, 11, 15, 16, 17, 27, 28, 29},
-        {18, 19, 21, 24, 25, 27, 30, 31, 33}, {19, 20, 22, 25, 26, 28, 31, 32, 34},
-        {21, 22, 23, 27, 28, 29, 33, 34, 35}};
-    const double* sums = acc[0][0].data();  // the 36 sums, row-major in (m2, m1)
-    Matrix9d M;
-    for (int c = 0; c < 9; c++)
-        for (int r = 0; r < 9; r++) M(r, c) = sums[sumOf[r][c]];
-    return M;
+    Matrix9d normalMatrix() const {
+        // Entry (r, c) is sum number 6 m2 + m1, with m the monomial of X[i] X[j] in the order
+        // above (0: u^2, 1: u v, 2: v^2, 3: u, 4: v, 5: 1).
+        static const unsigned char sumOf[9][9] = {
+            {0, 1, 3, 6, 7, 9, 18, 19, 21},       {1, 2, 4, 7, 8, 10, 19, 20, 22},
+            {3, 4, 5, 9, 10, 11, 21, 22, 23},     {6, 7, 9, 12, 13, 15, 24, 25, 27},
+            {7, 8, 10, 13, 14, 16, 25, 26, 28},   {9, 10, 11, 15, 16, 17, 27, 28, 29},
+            {18, 19, 21, 24, 25, 27, 30, 31, 33}, {19, 20, 22, 25, 26, 28, 31, 32, 34},
+            {21, 22, 23, 27, 28, 29, 33, 34, 35}};
+        const double* sums = acc[0][0].data();  // the 36 sums, row-major in (m2, m1)
+        Matrix9d M;
+        for (int c = 0; c < 9; c++)
+            for (int r = 0; r < 9; r++) M(r, c) = sums[sumOf[r][c]];
+        return M;
+    }
+};
+
+/** A^T W A of the epipolar constraint rows of the pairs, normalized by t1 and t2. */
+inline Matrix9d epipolarNormalMatrix(const PointPair* pairs, const double* weights, int n,
+                                     const Normalization& t1, const Normalization& t2) {
+    EpipolarMoments moments;
+    for (int i = 0; i < n; i++) {
+        const PointPair& p = pairs[i];
+        moments.add((p[0] - t1.cx) * t1.s, (p[1] - t1.cy) * t1.s, (p[2] - t2.cx) * t2.s,
+                    (p[3] - t2.cy) * t2.s, weights ? std::max(0.0, weights[i]) : 1.0);
+    }
+    return moments.normalMatrix();
 }
 
 /** The closest rank-2 matrix (Frobenius norm) to F: F (I - v v^T), v the right singular vector of
@@ -144,6 +157,12 @@ inline bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis) {
     if (dimension == 2) T.toOriginalBasis(y, basis[1]);
     return true;
 }
+
+/** The eight-point solution from the normal matrix @p M of pairs normalized by t1 and t2, with or
+    without the rank-2 projection, in pixel coordinates and unit Frobenius norm. Returns 1, or 0
+    when the null space of M is not one-dimensional. */
+int fundamentalFromNormalMatrix(const Matrix9d& M, const Normalization& t1, const Normalization& t2,
+                                bool enforceRank2, Eigen::Matrix3d& F);
 
 }  // namespace detail
 }  // namespace beem

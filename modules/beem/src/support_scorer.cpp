@@ -10,10 +10,12 @@ namespace detail {
 
 namespace {
 /** margin[j] = thr2 g - r^2 for point j of the arrays: >= 0 when its squared Sampson distance
-    r^2 / g is at most thr2 (a NaN fails). The loop has no branch and writes doubles, so that the
-    compiler vectorises it with SSE2 (with a byte per verdict, GCC 12 does not). */
+    r^2 / g is at most thr2 (thr2[j] when @p perPoint; a NaN fails). The loop has no branch and
+    writes doubles, so that the compiler vectorises it with SSE2 (with a byte per verdict, GCC 12
+    does not). */
+template <bool perPoint>
 void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
-                    const double* y2, int n, double thr2, double* margin) {
+                    const double* y2, int n, const double* thr2, double* margin) {
     const double f00 = F(0, 0), f01 = F(0, 1), f02 = F(0, 2), f10 = F(1, 0), f11 = F(1, 1), f12 = F(1, 2);
     const double f20 = F(2, 0), f21 = F(2, 1), f22 = F(2, 2);
     for (int i = 0; i < n; i++) {
@@ -24,7 +26,7 @@ void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1
         const double e = f01 * x2[i] + f11 * y2[i] + f21;
         const double r = x2[i] * a + y2[i] * b + c;
         const double g = a * a + b * b + d * d + e * e;
-        margin[i] = thr2 * g - r * r;
+        margin[i] = (perPoint ? thr2[i] : thr2[0]) * g - r * r;
     }
 }
 }  // namespace
@@ -49,15 +51,25 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
 
 void SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, unsigned char* ok) const {
     double margin[kBlock];
-    sampsonMargins(F, &x1_[0][start], &y1_[0][start], &x2_[0][start], &y2_[0][start], count, thr2_, margin);
-    // The centres that passed, gathered without branches; their other three points are then all
-    // tested, which costs less than the mispredicted exits of testing them one by one.
+    sampsonMargins<false>(F, &x1_[0][start], &y1_[0][start], &x2_[0][start], &y2_[0][start], count, &thr2_,
+                          margin);
     int passed[kBlock], m = 0;
     for (int j = 0; j < count; j++) {
-        ok[j] = 0;
+        ok[j] = margin[j] >= 0;
         passed[m] = start + j;
-        m += margin[j] >= 0;
+        m += ok[j];
     }
+    if (2 * m >= count) {
+        // Most centres passed: the other three points of the whole block, vectorised like them.
+        for (int k = 1; k < 4; k++) {
+            sampsonMargins<true>(F, &x1_[k][start], &y1_[k][start], &x2_[k][start], &y2_[k][start], count,
+                                 &offThreshold2_[start], margin);
+            for (int j = 0; j < count; j++) ok[j] &= margin[j] >= 0;
+        }
+        return;
+    }
+    // Few passed: their other three points, gathered without branches and all tested, which costs
+    // less than the mispredicted exits of testing them one by one.
     const double f00 = F(0, 0), f01 = F(0, 1), f02 = F(0, 2), f10 = F(1, 0), f11 = F(1, 1), f12 = F(1, 2);
     const double f20 = F(2, 0), f21 = F(2, 1), f22 = F(2, 2);
     for (int t = 0; t < m; t++) {
@@ -85,18 +97,23 @@ bool SupportScorer::consistent(const Eigen::Matrix3d& F, int i) const {
 }
 
 int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) const {
-    if (members) members->clear();
+    if (members) members->resize(n_);
+    int* out = members ? members->data() : nullptr;
     int count = 0;
     unsigned char ok[kBlock];
     for (int start = 0; start < n_; start += kBlock) {
         const int size = std::min(kBlock, n_ - start);
         verdicts(F, start, size, ok);
-        for (int j = 0; j < size; j++) {
-            if (!ok[j]) continue;
-            count++;
-            if (members) members->push_back(start + j);
+        if (out) {
+            for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
+                out[count] = start + j;
+                count += ok[j];
+            }
+        } else {
+            for (int j = 0; j < size; j++) count += ok[j];
         }
     }
+    if (members) members->resize(count);
     return count;
 }
 
