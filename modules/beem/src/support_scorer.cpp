@@ -3,33 +3,11 @@
 
 #include "fundamental_solvers.hpp"
 #include "precomp.hpp"
+#include "sampson_margins.hpp"
 
 namespace cv {
 namespace beem {
 namespace detail {
-
-namespace {
-/** margin[j] = thr2 g - r^2 for point j of the arrays: >= 0 when its squared Sampson distance
-    r^2 / g is at most thr2 (thr2[j] when @p perPoint; a NaN fails). The loop has no branch and
-    writes doubles, so that the compiler vectorises it with SSE2 (with a byte per verdict, GCC 12
-    does not). */
-template <bool perPoint>
-void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
-                    const double* y2, int n, const double* thr2, double* margin) {
-    const double f00 = F(0, 0), f01 = F(0, 1), f02 = F(0, 2), f10 = F(1, 0), f11 = F(1, 1), f12 = F(1, 2);
-    const double f20 = F(2, 0), f21 = F(2, 1), f22 = F(2, 2);
-    for (int i = 0; i < n; i++) {
-        const double a = f00 * x1[i] + f01 * y1[i] + f02;
-        const double b = f10 * x1[i] + f11 * y1[i] + f12;
-        const double c = f20 * x1[i] + f21 * y1[i] + f22;
-        const double d = f00 * x2[i] + f10 * y2[i] + f20;
-        const double e = f01 * x2[i] + f11 * y2[i] + f21;
-        const double r = x2[i] * a + y2[i] * b + c;
-        const double g = a * a + b * b + d * d + e * e;
-        margin[i] = (perPoint ? thr2[i] : thr2[0]) * g - r * r;
-    }
-}
-}  // namespace
 
 SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold)
     : n_((int)corr.size()), thr2_(threshold * threshold) {
@@ -49,24 +27,29 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     for (int i = 0; i < n_; i++) offThreshold2_[i] = corr[i].offThreshold2;
 }
 
-void SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, unsigned char* ok) const {
+int SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, bool dense,
+                            unsigned char* ok) const {
     double margin[kBlock];
-    sampsonMargins<false>(F, &x1_[0][start], &y1_[0][start], &x2_[0][start], &y2_[0][start], count, &thr2_,
-                          margin);
+    if (dense) {
+        // Most centres pass: all four points of the whole block in one vectorised pass.
+        const double* x1[4] = {&x1_[0][start], &x1_[1][start], &x1_[2][start], &x1_[3][start]};
+        const double* y1[4] = {&y1_[0][start], &y1_[1][start], &y1_[2][start], &y1_[3][start]};
+        const double* x2[4] = {&x2_[0][start], &x2_[1][start], &x2_[2][start], &x2_[3][start]};
+        const double* y2[4] = {&y2_[0][start], &y2_[1][start], &y2_[2][start], &y2_[3][start]};
+        siftConsistency(F, x1, y1, x2, y2, count, thr2_, &offThreshold2_[start], margin);
+        int m = 0;
+        for (int j = 0; j < count; j++) {
+            ok[j] = margin[j] >= 0;
+            m += ok[j];
+        }
+        return m;
+    }
+    sampsonMargins(F, &x1_[0][start], &y1_[0][start], &x2_[0][start], &y2_[0][start], count, thr2_, margin);
     int passed[kBlock], m = 0;
     for (int j = 0; j < count; j++) {
-        ok[j] = margin[j] >= 0;
+        ok[j] = 0;
         passed[m] = start + j;
-        m += ok[j];
-    }
-    if (2 * m >= count) {
-        // Most centres passed: the other three points of the whole block, vectorised like them.
-        for (int k = 1; k < 4; k++) {
-            sampsonMargins<true>(F, &x1_[k][start], &y1_[k][start], &x2_[k][start], &y2_[k][start], count,
-                                 &offThreshold2_[start], margin);
-            for (int j = 0; j < count; j++) ok[j] &= margin[j] >= 0;
-        }
-        return;
+        m += margin[j] >= 0;
     }
     // Few passed: their other three points, gathered without branches and all tested, which costs
     // less than the mispredicted exits of testing them one by one.
@@ -87,6 +70,7 @@ void SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, uns
         }
         ok[i - start] = (unsigned char)all;
     }
+    return m;
 }
 
 bool SupportScorer::consistent(const Eigen::Matrix3d& F, int i) const {
@@ -97,13 +81,19 @@ bool SupportScorer::consistent(const Eigen::Matrix3d& F, int i) const {
 }
 
 int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) const {
+    if (!F.allFinite()) {  // no correspondence is consistent with a model that is not finite
+        if (members) members->clear();
+        return 0;
+    }
     if (members) members->resize(n_);
     int* out = members ? members->data() : nullptr;
     int count = 0;
     unsigned char ok[kBlock];
+    bool dense = false;
     for (int start = 0; start < n_; start += kBlock) {
         const int size = std::min(kBlock, n_ - start);
-        verdicts(F, start, size, ok);
+        // The centres that passed in a block choose how the next one is tested.
+        dense = 2 * verdicts(F, start, size, dense, ok) >= size;
         if (out) {
             for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
                 out[count] = start + j;
@@ -119,15 +109,17 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) co
 
 bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, double delta,
                                    double logA) const {
+    if (!F.allFinite()) return false;
     const double consistentWeight = std::log(delta / epsilon);
     const double inconsistentWeight = std::log((1 - delta) / (1 - epsilon));
     double evidence = 0;  // log-likelihood ratio of "bad" over "good"
     // The test decides after tens of correspondences: blocks this small waste few tests.
     const int block = 16;
     unsigned char ok[block];
+    bool dense = false;
     for (int start = 0; start < n_; start += block) {
         const int size = std::min(block, n_ - start);
-        verdicts(F, start, size, ok);
+        dense = 2 * verdicts(F, start, size, dense, ok) >= size;
         for (int j = 0; j < size; j++) {
             evidence += ok[j] ? consistentWeight : inconsistentWeight;
             if (evidence >= logA) return false;

@@ -35,8 +35,10 @@ public:
     bool sequentialTest(const Eigen::Matrix3d& F, double epsilon, double delta, double logA) const;
 
 private:
-    /** ok[j] = 1 when correspondence start + j (j < count <= kBlock) is consistent with F. */
-    void verdicts(const Eigen::Matrix3d& F, int start, int count, unsigned char* ok) const;
+    /** ok[j] = 1 when correspondence start + j (j < count <= kBlock) is consistent with F, all four
+        points tested together when @p dense (most centres are expected to pass), the centres first
+        otherwise. Returns the number that passed: of the centres, or when @p dense of all four points. */
+    int verdicts(const Eigen::Matrix3d& F, int start, int count, bool dense, unsigned char* ok) const;
 
     static const int kBlock = 64;
     int n_;

@@ -1,0 +1,152 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "sampson_margins.hpp"
+
+#include "precomp.hpp"
+
+// GCC and Clang on x86 compile a second copy of the loops for AVX2, chosen at run time.
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+#define BEEM_AVX2_COPY 1
+#define BEEM_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define BEEM_AVX2_COPY 0
+#define BEEM_ALWAYS_INLINE inline
+#endif
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+namespace {
+
+// The outputs are __restrict (GCC, Clang and MSVC spell it so): GCC 12 gives up on loops with more
+// input streams than it will check against the output at run time.
+template <bool perPoint>
+BEEM_ALWAYS_INLINE void marginsLoop(const double* f, const double* x1, const double* y1, const double* x2,
+                                    const double* y2, int n, const double* thr2, double* __restrict margin) {
+    const double f00 = f[0], f01 = f[1], f02 = f[2], f10 = f[3], f11 = f[4], f12 = f[5];
+    const double f20 = f[6], f21 = f[7], f22 = f[8];
+    const double uniform = thr2[0];
+    for (int i = 0; i < n; i++) {
+        const double a = f00 * x1[i] + f01 * y1[i] + f02;
+        const double b = f10 * x1[i] + f11 * y1[i] + f12;
+        const double c = f20 * x1[i] + f21 * y1[i] + f22;
+        const double d = f00 * x2[i] + f10 * y2[i] + f20;
+        const double e = f01 * x2[i] + f11 * y2[i] + f21;
+        const double r = x2[i] * a + y2[i] * b + c;
+        const double g = a * a + b * b + d * d + e * e;
+        margin[i] = (perPoint ? thr2[i] : uniform) * g - r * r;
+    }
+}
+
+BEEM_ALWAYS_INLINE double sampsonMargin(const double* f, double x1, double y1, double x2, double y2,
+                                        double thr2) {
+    const double a = f[0] * x1 + f[1] * y1 + f[2];
+    const double b = f[3] * x1 + f[4] * y1 + f[5];
+    const double c = f[6] * x1 + f[7] * y1 + f[8];
+    const double d = f[0] * x2 + f[3] * y2 + f[6];
+    const double e = f[1] * x2 + f[4] * y2 + f[7];
+    const double r = x2 * a + y2 * b + c;
+    return thr2 * (a * a + b * b + d * d + e * e) - r * r;
+}
+
+BEEM_ALWAYS_INLINE void consistencyLoop(const double* fp, const double* const x1[4],
+                                        const double* const y1[4], const double* const x2[4],
+                                        const double* const y2[4], int n, double thr2,
+                                        const double* thr2Extra, double* __restrict least) {
+    double f[9];
+    for (int k = 0; k < 9; k++) f[k] = fp[k];
+    const double *x10 = x1[0], *y10 = y1[0], *x20 = x2[0], *y20 = y2[0];
+    const double *x11 = x1[1], *y11 = y1[1], *x21 = x2[1], *y21 = y2[1];
+    const double *x12 = x1[2], *y12 = y1[2], *x22 = x2[2], *y22 = y2[2];
+    const double *x13 = x1[3], *y13 = y1[3], *x23 = x2[3], *y23 = y2[3];
+    for (int i = 0; i < n; i++) {
+        const double t = thr2Extra[i];
+        const double m0 = sampsonMargin(f, x10[i], y10[i], x20[i], y20[i], thr2);
+        const double m1 = sampsonMargin(f, x11[i], y11[i], x21[i], y21[i], t);
+        const double m2 = sampsonMargin(f, x12[i], y12[i], x22[i], y22[i], t);
+        const double m3 = sampsonMargin(f, x13[i], y13[i], x23[i], y23[i], t);
+        // The least of the four margins, in pure double arithmetic so that the loop vectorises.
+        least[i] = std::min(std::min(m0, m1), std::min(m2, m3));
+    }
+}
+
+void consistencyDefault(const double* f, const double* const x1[4], const double* const y1[4],
+                        const double* const x2[4], const double* const y2[4], int n, double thr2,
+                        const double* thr2Extra, double* least) {
+    consistencyLoop(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
+}
+
+#if BEEM_AVX2_COPY
+__attribute__((target("avx2"))) void consistencyAvx2(const double* f, const double* const x1[4],
+                                                     const double* const y1[4], const double* const x2[4],
+                                                     const double* const y2[4], int n, double thr2,
+                                                     const double* thr2Extra, double* least) {
+    consistencyLoop(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
+}
+#endif
+
+bool haveAvx2() {
+    // OpenCV's CPU detection, which also honours OPENCV_CPU_DISABLE.
+    static const bool avx2 = BEEM_AVX2_COPY && checkHardwareSupport(CV_CPU_AVX2);
+    return avx2;
+}
+
+void marginsDefault(const double* f, const double* x1, const double* y1, const double* x2, const double* y2,
+                    int n, const double* thr2, bool perPoint, double* margin) {
+    if (perPoint)
+        marginsLoop<true>(f, x1, y1, x2, y2, n, thr2, margin);
+    else
+        marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
+}
+
+#if BEEM_AVX2_COPY
+__attribute__((target("avx2"))) void marginsAvx2(const double* f, const double* x1, const double* y1,
+                                                 const double* x2, const double* y2, int n,
+                                                 const double* thr2, bool perPoint, double* margin) {
+    if (perPoint)
+        marginsLoop<true>(f, x1, y1, x2, y2, n, thr2, margin);
+    else
+        marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
+}
+#endif
+
+void margins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2, const double* y2,
+             int n, const double* thr2, bool perPoint, double* margin) {
+    const double f[9] = {F(0, 0), F(0, 1), F(0, 2), F(1, 0), F(1, 1), F(1, 2), F(2, 0), F(2, 1), F(2, 2)};
+#if BEEM_AVX2_COPY
+    if (haveAvx2()) {
+        marginsAvx2(f, x1, y1, x2, y2, n, thr2, perPoint, margin);
+        return;
+    }
+#endif
+    marginsDefault(f, x1, y1, x2, y2, n, thr2, perPoint, margin);
+}
+
+}  // namespace
+
+void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
+                    const double* y2, int n, double thr2, double* margin) {
+    margins(F, x1, y1, x2, y2, n, &thr2, false, margin);
+}
+
+void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
+                    const double* y2, int n, const double* thr2, double* margin) {
+    margins(F, x1, y1, x2, y2, n, thr2, true, margin);
+}
+
+void siftConsistency(const Eigen::Matrix3d& F, const double* const x1[4], const double* const y1[4],
+                     const double* const x2[4], const double* const y2[4], int n, double thr2,
+                     const double* thr2Extra, double* least) {
+    const double f[9] = {F(0, 0), F(0, 1), F(0, 2), F(1, 0), F(1, 1), F(1, 2), F(2, 0), F(2, 1), F(2, 2)};
+#if BEEM_AVX2_COPY
+    if (haveAvx2()) {
+        consistencyAvx2(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
+        return;
+    }
+#endif
+    consistencyDefault(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
+}
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv
