@@ -47,6 +47,28 @@ TEST(BEEM_RatioPrior, kde_is_a_density) {
     EXPECT_NEAR(0.5, prior.inlierCdf(0.45), 0.03);
 }
 
+TEST(BEEM_RatioPrior, cdfs_count_the_samples_at_or_below) {
+    // The CDFs are looked up through a grid of cells; they must equal a plain count, at the
+    // samples themselves (ties), between them, at the cell bounds, and outside [0, 2).
+    RNG rng(5);
+    std::vector<float> in = drawRatios(rng, 3000, true), out = drawRatios(rng, 6000, false);
+    in.push_back(0.5f);  // on a cell bound, and repeated
+    in.push_back(0.5f);
+    const RatioPrior prior(in, out);
+    const auto count = [](const std::vector<float>& v, double r) {
+        return (double)std::count_if(v.begin(), v.end(), [r](float x) { return x <= (float)r; }) / v.size();
+    };
+    std::vector<double> queries = {-0.1, 0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 0.5 + 1e-9, 0.5 - 1e-9};
+    for (int k = 0; k < 200; k++) queries.push_back(in[k]);
+    for (int k = 0; k < 200; k++) queries.push_back(out[k]);
+    for (int k = 0; k < 2000; k++) queries.push_back(rng.uniform(0.0, 2.2));
+    for (double r : queries) {
+        ASSERT_EQ(count(in, r), prior.inlierCdf(r)) << "r = " << r;
+        ASSERT_EQ(count(out, r), prior.outlierCdf(r)) << "r = " << r;
+        ASSERT_EQ(count(in, r / 0.7), prior.inlierCdf(r, 0.7)) << "r = " << r << ", scale 0.7";
+    }
+}
+
 TEST(BEEM_RatioPrior, alpha_fit_recovers_a_known_mixture) {
     RNG rng(2);
     const RatioPrior prior = makePrior(rng);

@@ -63,6 +63,28 @@ double empiricalCdf(const std::vector<float>& sorted, double r) {
            sorted.size();
 }
 
+// Cells of width 2^-11 over [0, 2): the cell bounds are exact in float.
+const int kCdfCells = 4096;
+const float kCdfCellsPerUnit = 2048.0f;
+
+std::vector<int> cdfCells(const std::vector<float>& sorted) {
+    std::vector<int> cells(kCdfCells + 1);
+    for (int g = 0; g <= kCdfCells; g++)
+        cells[g] = (int)(std::lower_bound(sorted.begin(), sorted.end(), (float)g / kCdfCellsPerUnit) -
+                         sorted.begin());
+    return cells;
+}
+
+// The same value as empiricalCdf(sorted, r), from the cell of r and the few samples in it.
+double empiricalCdf(const std::vector<float>& sorted, const std::vector<int>& cells, double r) {
+    const float x = (float)r;
+    if (!(x >= 0) || !(x < (float)kCdfCells / kCdfCellsPerUnit)) return empiricalCdf(sorted, r);
+    const int g = std::min((int)(x * kCdfCellsPerUnit), kCdfCells - 1);  // x * 2^11 is exact
+    int count = cells[g];
+    while (count < cells[g + 1] && sorted[count] <= x) count++;
+    return (double)count / sorted.size();
+}
+
 std::vector<float> readSample(const FileNode& node, const char* name) {
     if (node.empty()) CV_Error_(Error::StsParseError, ("RatioPrior: node '%s' is missing", name));
     std::vector<float> v;
@@ -80,6 +102,8 @@ RatioPrior::RatioPrior(const std::vector<float>& inlierRatios, const std::vector
     std::sort(outliers_.begin(), outliers_.end());
     inlierTable_ = kdeTable(inliers_);
     outlierTable_ = kdeTable(outliers_);
+    inlierCells_ = cdfCells(inliers_);
+    outlierCells_ = cdfCells(outliers_);
 }
 
 Ptr<RatioPrior> RatioPrior::load(const String& filename) {
@@ -114,9 +138,11 @@ double RatioPrior::inlierDensity(double r, double scale) const {
 
 double RatioPrior::outlierDensity(double r) const { return densityFromTable(outlierTable_, r); }
 
-double RatioPrior::inlierCdf(double r, double scale) const { return empiricalCdf(inliers_, r / scale); }
+double RatioPrior::inlierCdf(double r, double scale) const {
+    return empiricalCdf(inliers_, inlierCells_, r / scale);
+}
 
-double RatioPrior::outlierCdf(double r) const { return empiricalCdf(outliers_, r); }
+double RatioPrior::outlierCdf(double r) const { return empiricalCdf(outliers_, outlierCells_, r); }
 
 double RatioPrior::inlierProbability(double r, double alpha, double scale, double inlierMass,
                                      double outlierMass) const {

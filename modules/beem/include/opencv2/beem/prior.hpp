@@ -77,6 +77,9 @@ private:
                              double outlierMass) const;
     std::vector<float> inliers_, outliers_;          // sorted
     std::vector<float> inlierTable_, outlierTable_;  // KDE tabulated on a fine grid over [0, 1]
+    // For the cells of a grid over [0, 2), the number of samples below each cell: the empirical
+    // CDFs in O(1), exactly (the scale fit evaluates them about 1300 times per call).
+    std::vector<int> inlierCells_, outlierCells_;
 };
 
 /** @brief P_om: the distribution of the support of outlier models (Section V).
