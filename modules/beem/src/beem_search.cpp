@@ -97,8 +97,9 @@ Model BEEMSearch::run(BEEMReport& report) {
                     continue;
                 }
             }
-            scorer_.score(F[m], &members);
-            if (members.size() > candidate.support.size() || candidate.support.empty()) {
+            // Only a support above the state's best is of use; the count stops once it cannot be.
+            const int bar = (int)std::max(stateBest, candidate.support.size());
+            if (scorer_.score(F[m], &members, bar) > bar) {
                 candidate.F = F[m];
                 candidate.support.swap(members);
             }

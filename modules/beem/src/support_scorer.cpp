@@ -80,7 +80,7 @@ bool SupportScorer::consistent(const Eigen::Matrix3d& F, int i) const {
     return true;
 }
 
-int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) const {
+int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar) const {
     if (!F.allFinite()) {  // no correspondence is consistent with a model that is not finite
         if (members) members->clear();
         return 0;
@@ -101,6 +101,10 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members) co
             }
         } else {
             for (int j = 0; j < size; j++) count += ok[j];
+        }
+        if (bar >= 0 && count + (n_ - start - size) <= bar) {
+            if (members) members->clear();
+            return -1;
         }
     }
     if (members) members->resize(count);

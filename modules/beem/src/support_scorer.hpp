@@ -21,8 +21,10 @@ public:
     SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold);
 
     int size() const { return n_; }
-    /** Support of F; members written to @p members, in increasing order, when not null. */
-    int score(const Eigen::Matrix3d& F, std::vector<int>* members) const;
+    /** Support of F; members written to @p members, in increasing order, when not null. With
+        @p bar >= 0 the count stops, and -1 is returned with no members, as soon as the support
+        cannot exceed @p bar any more (the caller only wants supports above it). */
+    int score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar = -1) const;
     /** Whether correspondence i is consistent with F. */
     bool consistent(const Eigen::Matrix3d& F, int i) const;
 
