@@ -8,12 +8,20 @@ namespace beem {
 namespace detail {
 
 namespace {
-// The sequential test of local hypotheses: a model that would enlarge S_best is wrongly rejected
-// with probability at most 1/1000, whatever the assumed support rate of a failed hypothesis; that
-// rate, half the best rate, only sets how fast the test decides (measured against 0.3 and a
-// learned rate on the benchmark scenes).
+// The sequential test of local hypotheses: a model that would pass the bar is wrongly rejected with
+// probability at most 1/1000, whatever the assumed support rate delta of a failed hypothesis.
 const double kSprtLogA = 6.907755;  // log(1000)
-const double kSprtBadFraction = 0.5;
+
+// delta only sets how fast the test decides, and what a hypothesis it lets through costs: a full
+// count of |C|. So the indifference zone (delta, epsilon) narrows as |C| grows: delta = epsilon / 2
+// up to |C| = 300, rising on a log scale to 0.65 epsilon at |C| = 3000. Measured on the benchmark
+// scenes against fixed 0.5, fixed 0.65 and a rate learned from the first correspondences of each
+// test (Chum and Matas): at |C| = 150 0.65 was 2-6% slower than 0.5, at |C| = 6600 11% faster,
+// and the learned rate was slower than both.
+double sprtBadFraction(int n) {
+    const double t = std::min(1.0, std::max(0.0, std::log10(n / 300.0)));
+    return 0.5 + 0.15 * t;
+}
 }  // namespace
 
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
@@ -92,7 +100,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screen && epsilon > 0 && epsilon < 1) {
-                if (!scorer_.sequentialTest(F[m], epsilon, kSprtBadFraction * epsilon, kSprtLogA)) {
+                if (!scorer_.sequentialTest(F[m], epsilon, sprtBadFraction(n) * epsilon, kSprtLogA)) {
                     report.sprtRejections++;
                     continue;
                 }
