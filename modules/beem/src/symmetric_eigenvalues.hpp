@@ -62,8 +62,10 @@ struct Tridiagonal9 {
         Laguerre's method on det(T - x I), started below the smallest root of this polynomial with
         real roots, climbs to that root without overshooting it, and converges cubically even when
         the next eigenvalues are close (a nearly degenerate sample), where Newton's method crawls.
-        With S1 = sum_i 1 / (l_i - x) the remaining distance lies between 1 / S1 and 9 / S1, which
-        gives the stopping rule. */
+        With S1 = sum_i 1 / (l_i - x) and S2 = sum_i 1 / (l_i - x)^2, the remaining distance
+        l_0 - x is at most S1 / S2 (1 / (l_0 - x) is the largest term, so at least the S1-weighted
+        mean S2 / S1 of the terms), which gives the stopping rule; it is tight as soon as l_0
+        dominates the sums. */
     double smallestLowerBound(double tolerance, double scale) const {
         const double floor = 1e-15 * scale;
         if (countBelow(floor) > 0) return -floor;
@@ -88,7 +90,7 @@ struct Tridiagonal9 {
                 s2 += (dq * dq - ddq * q) * r * r;
             }
             if (!(s1 > 0) || !std::isfinite(s1)) return x;
-            if (9 <= tolerance * x * s1) break;  // lambda_0 - x <= 9 / S1 <= tolerance x
+            if (s1 <= tolerance * x * s2) break;  // lambda_0 - x <= S1 / S2 <= tolerance x
             const double root = std::sqrt(std::max(0.0, 8 * (9 * s2 - s1 * s1)));
             const double step = 9 / (s1 + root);
             if (!(step > 0) || !std::isfinite(step)) return x;
