@@ -30,6 +30,14 @@ double distanceUpToScale(const Matx33d& A, const Matx33d& B) {
     return std::min(cv::norm(a - b), cv::norm(a + b));
 }
 
+// Gaussian noise of @p sigma px on every coordinate.
+void addNoise(RNG& rng, double sigma, std::vector<Point2d>& p1, std::vector<Point2d>& p2) {
+    for (size_t i = 0; i < p1.size(); i++) {
+        p1[i] += Point2d(rng.gaussian(sigma), rng.gaussian(sigma));
+        p2[i] += Point2d(rng.gaussian(sigma), rng.gaussian(sigma));
+    }
+}
+
 void makePoints(const Rig& rig, RNG& rng, int n, std::vector<Point2d>& p1, std::vector<Point2d>& p2) {
     p1.resize(n);
     p2.resize(n);
@@ -88,10 +96,7 @@ TEST(BEEM_Solvers, eight_point_is_the_least_squares_solution_on_noisy_points) {
         const int n = 8 + trial % 20;
         std::vector<Point2d> p1, p2;
         makePoints(rig, rng, n, p1, p2);
-        for (int i = 0; i < n; i++) {
-            p1[i] += Point2d(rng.gaussian(1.0), rng.gaussian(1.0));
-            p2[i] += Point2d(rng.gaussian(1.0), rng.gaussian(1.0));
-        }
+        addNoise(rng, 1.0, p1, p2);
         const Matx33d T[2] = {hartleyNormalization(p1), hartleyNormalization(p2)};
         Mat f;
         SVD::solveZ(designMatrix(p1, p2, T), f);
@@ -144,10 +149,7 @@ TEST(BEEM_Solvers, rank2_constraint_is_the_closest_rank2_matrix_in_normalized_co
         std::vector<Point2d> p1, p2;
         makePoints(rig, rng, n, p1, p2);
         const double noise = trial % 4 == 0 ? 0.0 : 0.5 * (trial % 4);
-        for (int i = 0; i < n; i++) {
-            p1[i] += Point2d(rng.gaussian(noise), rng.gaussian(noise));
-            p2[i] += Point2d(rng.gaussian(noise), rng.gaussian(noise));
-        }
+        addNoise(rng, noise, p1, p2);
         Matx33d linear, rank2;
         ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, false, linear));
         ASSERT_EQ(1, fundamentalFromEightPoints(p1, p2, true, rank2));

@@ -19,28 +19,32 @@ int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool en
 /** Seven-point algorithm on exactly seven pairs. Returns the number of real solutions (0..3). */
 int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]);
 
-/** Squared Sampson distance of (x1, y1) <-> (x2, y2) from F (x2^T F x1 = 0). */
-inline double sampsonSquared(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2) {
+/** The epipolar residual r = x2^T F x1 of (x1, y1) <-> (x2, y2) and, in @p g, its squared gradient
+    in the four coordinates: the Sampson distance is r / sqrt(g). */
+inline double epipolarResidual(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2,
+                               double& g) {
     const double a = F(0, 0) * x1 + F(0, 1) * y1 + F(0, 2);
     const double b = F(1, 0) * x1 + F(1, 1) * y1 + F(1, 2);
     const double c = F(2, 0) * x1 + F(2, 1) * y1 + F(2, 2);
     const double d = F(0, 0) * x2 + F(1, 0) * y2 + F(2, 0);
     const double e = F(0, 1) * x2 + F(1, 1) * y2 + F(2, 1);
-    const double r = x2 * a + y2 * b + c;
-    const double g = a * a + b * b + d * d + e * e;
+    g = a * a + b * b + d * d + e * e;
+    return x2 * a + y2 * b + c;
+}
+
+/** Squared Sampson distance of (x1, y1) <-> (x2, y2) from F (x2^T F x1 = 0). */
+inline double sampsonSquared(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2) {
+    double g;
+    const double r = epipolarResidual(F, x1, y1, x2, y2, g);
     return g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
 }
 
 /** Whether the squared Sampson distance is at most @p thr2, tested as r^2 <= thr2 * g, without
     the division (the same verdict as sampsonSquared(...) <= thr2, a zero gradient included). */
 inline bool withinSampson(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2, double thr2) {
-    const double a = F(0, 0) * x1 + F(0, 1) * y1 + F(0, 2);
-    const double b = F(1, 0) * x1 + F(1, 1) * y1 + F(1, 2);
-    const double c = F(2, 0) * x1 + F(2, 1) * y1 + F(2, 2);
-    const double d = F(0, 0) * x2 + F(1, 0) * y2 + F(2, 0);
-    const double e = F(0, 1) * x2 + F(1, 1) * y2 + F(2, 1);
-    const double r = x2 * a + y2 * b + c;
-    return r * r <= thr2 * (a * a + b * b + d * d + e * e);
+    double g;
+    const double r = epipolarResidual(F, x1, y1, x2, y2, g);
+    return r * r <= thr2 * g;
 }
 
 }  // namespace detail
