@@ -295,35 +295,63 @@ TEST(BEEM_Sampson, sift_consistency_needs_all_four_points) {
 }
 
 TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
-    SyntheticSceneParams p;
-    p.inlierRate = 0.4;
-    p.seed = 3;
-    const TwoViewCase c = makeSyntheticScene(p);
-    const SiftSupport support(c.keypoints1, c.keypoints2, 1.5, 2.625);
-    for (int trial = 0; trial < 5; trial++) {
-        Matx33d F = Matx33d(c.F);
-        if (trial > 0) {  // a 2-SIFT hypothesis from two inliers
-            std::vector<int> in;
-            for (size_t i = 0; i < c.labels.size(); i++)
-                if (c.labels[i]) in.push_back((int)i);
-            const int a = in[trial], b = in[in.size() - 1 - trial];
-            ASSERT_EQ(1, fundamentalFromTwoSift(c.keypoints1[a], c.keypoints2[a], c.keypoints1[b],
-                                                c.keypoints2[b], 2.625, F));
-            EXPECT_TRUE(isSiftConsistent(F, c.keypoints1[a], c.keypoints2[a], 1.5, 2.625));
-        }
-        int expected = 0;
-        for (size_t i = 0; i < c.ratios.size(); i++)
-            expected += isSiftConsistent(F, c.keypoints1[i], c.keypoints2[i], 1.5, 2.625);
-        std::vector<int> members;
-        support.members(F, members);
-        EXPECT_EQ(expected, support.count(F));
-        EXPECT_EQ(expected, (int)members.size());
-        if (trial == 0) {  // the true F is supported by nearly all inliers
-            const auto inliers =
-                std::count_if(c.labels.begin(), c.labels.end(), [](int l) { return l != 0; });
-            EXPECT_GT(expected, 0.9 * (double)inliers);
+    // The scorer tests blocks of correspondences in vectorised passes, all four points at once
+    // where most centres pass and the centres first elsewhere (and, on CPUs with AVX2, in a copy
+    // compiled for it; CTest runs this test once more with OPENCV_CPU_DISABLE=AVX2). Whatever the
+    // path, its members must be exactly the correspondences isSiftConsistent accepts: at a low and
+    // a high inlier rate, for the true F, for 2-SIFT hypotheses and for perturbed models.
+    RNG rng(17);
+    int nearThreshold = 0;  // correspondences within 10% of the threshold: the cases that tell
+    for (double rate : {0.4, 0.9}) {
+        SyntheticSceneParams p;
+        p.inlierRate = rate;
+        p.seed = 3;
+        const TwoViewCase c = makeSyntheticScene(p);
+        // At the high rate, a threshold inside the spread of the inliers' errors under the true F
+        // (their 80th percentile): most centres pass, and many are close to the threshold.
+        std::vector<double> errors;
+        for (size_t i = 0; i < c.labels.size(); i++)
+            if (c.labels[i])
+                errors.push_back(sampsonDistance(Matx33d(c.F), c.keypoints1[i].pt, c.keypoints2[i].pt));
+        std::sort(errors.begin(), errors.end());
+        const double threshold = rate < 0.5 ? 1.5 : errors[errors.size() * 8 / 10];
+        const SiftSupport support(c.keypoints1, c.keypoints2, threshold, 2.625);
+        std::vector<int> in;
+        for (size_t i = 0; i < c.labels.size(); i++)
+            if (c.labels[i]) in.push_back((int)i);
+        for (int trial = 0; trial < 9; trial++) {
+            Matx33d F = Matx33d(c.F);
+            if (trial > 0 && trial < 5) {  // a 2-SIFT hypothesis from two inliers
+                // (a pair whose eight points leave a two-dimensional null space has no model)
+                int a = -1;
+                for (int k = trial; k < (int)in.size() / 2 && a < 0; k += 4) {
+                    const int b = in[in.size() - 1 - k];
+                    if (fundamentalFromTwoSift(c.keypoints1[in[k]], c.keypoints2[in[k]], c.keypoints1[b],
+                                               c.keypoints2[b], 2.625, F))
+                        a = in[k];
+                }
+                ASSERT_GE(a, 0);
+                EXPECT_TRUE(isSiftConsistent(F, c.keypoints1[a], c.keypoints2[a], threshold, 2.625));
+            } else if (trial >= 5) {  // the true F, perturbed: supports between all and none
+                for (int k = 0; k < 9; k++) F.val[k] *= 1 + rng.gaussian(3e-5 * (trial - 4) * (trial - 4));
+            }
+            std::vector<int> expected;
+            for (size_t i = 0; i < c.ratios.size(); i++) {
+                if (isSiftConsistent(F, c.keypoints1[i], c.keypoints2[i], threshold, 2.625))
+                    expected.push_back((int)i);
+                const double d = sampsonDistance(F, c.keypoints1[i].pt, c.keypoints2[i].pt);
+                nearThreshold += std::abs(d - threshold) < 0.1 * threshold;
+            }
+            std::vector<int> members;
+            support.members(F, members);
+            EXPECT_EQ((int)expected.size(), support.count(F)) << "rate " << rate << ", trial " << trial;
+            EXPECT_EQ(expected, members) << "rate " << rate << ", trial " << trial;
+            if (trial == 0) {  // the true F is supported by most inliers
+                EXPECT_GT((double)expected.size(), (rate < 0.5 ? 0.9 : 0.4) * (double)in.size());
+            }
         }
     }
+    EXPECT_GE(nearThreshold, 50) << "too few correspondences near the threshold for the test to tell";
 }
 
 }  // namespace
