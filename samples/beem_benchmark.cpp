@@ -261,6 +261,7 @@ int main(int argc, char** argv) {
        << "- Runs without a model: " << failedCalls << "; wall time " << std::fixed << std::setprecision(0)
        << wallSeconds << " s\n\n";
     md.unsetf(std::ios::floatfield);
+    md << std::setprecision(6);  // the grid values as given (0.15, not 0.1)
 
     md << "Median time in ms (success rate)\n\n| N | inlier rate | deg. share |";
     for (int m : grid.methods) md << " " << beem::methodName(m) << " |";
