@@ -46,6 +46,8 @@ void writeSynthetic(const CommandLineParser& parser, const std::string& out) {
     if (p.kind < 0)
         CV_Error(Error::StsBadArg, "--kind must be general, dominant_plane, small_region or several_regions");
     p.numCorrespondences = parser.get<int>("n");
+    // CommandLineParser reads "-n 300" as an empty -n; a case with no correspondences is of no use.
+    if (p.numCorrespondences < 1) CV_Error(Error::StsBadArg, "-n must be >= 1 (write it as -n=300)");
     p.inlierRate = parser.get<double>("rate");
     p.degenerateShare = parser.get<double>("share");
     const int seed = parser.get<int>("seed"), count = parser.get<int>("count");
