@@ -160,11 +160,38 @@ TEST(BEEM_OutlierSupport, cdf_and_model_quality_by_hand) {
     EXPECT_DOUBLE_EQ(4.0 / 5, pom.cdf(0.02, 0.035));
     EXPECT_DOUBLE_EQ(4.0 / 5, pom.cdf(0.034, 0.035));
     EXPECT_DOUBLE_EQ(1.0, pom.cdf(0.035, 0.035));
-    // N = 102, N_best = 4: one chance supporter beyond the sample, fraction (4 - 1 - 2) / 100.
-    EXPECT_DOUBLE_EQ(std::pow(3.0 / 5, 2), modelQuality(pom, 4, 102, 2, 0.035));
-    EXPECT_DOUBLE_EQ(std::pow(3.0 / 5, 10), modelQuality(pom, 4, 102, 10, 0.035));
-    EXPECT_DOUBLE_EQ(1.0, modelQuality(pom, 7, 102, 1000, 0.035));  // 4 / 100 >= 0.035
-    EXPECT_DOUBLE_EQ(0.0, modelQuality(pom, 2, 102, 5, 0.035));     // only the sample itself
+    // P_om of a finite set: the learned fractions, and one more at the limit, as rates of a
+    // binomial count. Reference: the binomial sums written out.
+    const auto binomialCdf = [](int k, int n, double f) {
+        double sum = 0;
+        for (int j = 0; j <= k; j++)
+            sum += std::exp(std::lgamma(n + 1.0) - std::lgamma(j + 1.0) - std::lgamma(n - j + 1.0)) *
+                   std::pow(f, j) * std::pow(1 - f, n - j);
+        return sum;
+    };
+    const auto mixture = [&](int k, int n) {
+        // The samples are floats; the limit is a double.
+        return (2 * binomialCdf(k, n, 0.0) + binomialCdf(k, n, (double)0.01f) +
+                binomialCdf(k, n, (double)0.02f) + binomialCdf(k, n, 0.035)) /
+               5;
+    };
+    EXPECT_NEAR(mixture(1, 100), pom.supportCdf(1, 100, 0.035), 1e-12);
+    EXPECT_NEAR(mixture(3, 100), pom.supportCdf(3, 100, 0.035), 1e-12);
+    // N = 102, N_best = 4: one chance supporter beyond the sample.
+    EXPECT_NEAR(std::pow(mixture(1, 100), 2), modelQuality(pom, 4, 102, 2, 0.035), 1e-12);
+    EXPECT_NEAR(std::pow(mixture(1, 100), 10), modelQuality(pom, 4, 102, 10, 0.035), 1e-12);
+    // 17 chance supporters of 100: even at the limit rate (3.5 expected) that is beyond 1/1000.
+    EXPECT_LT(1 - binomialCdf(17, 100, 0.035), 1e-3);
+    EXPECT_DOUBLE_EQ(1.0, modelQuality(pom, 20, 102, 1000, 0.035));
+    EXPECT_DOUBLE_EQ(0.0, modelQuality(pom, 2, 102, 5, 0.035));  // only the sample itself
+    // Two chance supporters of 48 pass the fraction 0.035 but not the finite-set form: a model at
+    // the limit rate has three or more with probability 0.23.
+    EXPECT_DOUBLE_EQ(1.0, pom.cdf(2.0 / 48, 0.035));
+    EXPECT_NEAR(mixture(2, 48), pom.supportCdf(2, 48, 0.035), 1e-12);
+    EXPECT_LT(pom.supportCdf(2, 48, 0.035), 1.0);
+    EXPECT_LT(modelQuality(pom, 5, 50, 100, 0.035), 0.01);  // so global exploration goes on
+    // For many candidates the count concentrates at the rate: the finite-set form tends to cdf().
+    EXPECT_NEAR(pom.cdf(0.015, 0.035), pom.supportCdf(1500, 100000, 0.035), 1e-6);
     EXPECT_THROW(OutlierSupportDistribution({0.f, 2.f}), cv::Exception);
 }
 

@@ -57,7 +57,8 @@ Model BEEMSearch::run(BEEMReport& report) {
     std::vector<int> sample, members, drawn;
     std::vector<PointPair> buffer;
     size_t bestGlobal = 0, bestLocal = 0;
-    double quality = 0;
+    double quality = 0, pomOfBest = 0;
+    int pomSupport = -1;
     report.stopReason = BEEMReport::STOP_MAX_ITERATIONS;
     const double logFailure = std::log(1.0 - params_.confidence);
 
@@ -128,9 +129,17 @@ Model BEEMSearch::run(BEEMReport& report) {
             }
         }
 
-        quality =
-            modelQuality(pom_, (int)best.support.size(), n,
-                         report.globalExplorations + report.localExplorations, params_.outlierSupportLimit);
+        // P_q = P_om^I (modelQuality), with P_om computed again only when the best support changes:
+        // for a small support it is a binomial mixture over the learned rates.
+        const int bestSize = (int)best.support.size();
+        if (bestSize != pomSupport) {
+            pomSupport = bestSize;
+            pomOfBest = bestSize < 3 || n <= 2
+                            ? 0.0
+                            : pom_.supportCdf(bestSize - 1 - 2, n - 2, params_.outlierSupportLimit);
+        }
+        const int explorations = report.globalExplorations + report.localExplorations;
+        quality = pomOfBest >= 1.0 ? 1.0 : std::pow(pomOfBest, (double)std::max(1, explorations));
         termination.update(updated, quality, (int)best.support.size());
         if (termination.done()) {
             report.stopReason = BEEMReport::STOP_CONVERGED;

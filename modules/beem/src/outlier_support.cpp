@@ -12,6 +12,49 @@ OutlierSupportDistribution::OutlierSupportDistribution(const std::vector<float>&
                                              "outside [0, 1]",
                                              (int)i, (double)samples_[i]));
     std::sort(samples_.begin(), samples_.end());
+    // The learned fractions take few distinct values (multiples of 1 / (N - 2) of a few pairs).
+    for (size_t i = 0; i < samples_.size();) {
+        size_t j = i;
+        while (j < samples_.size() && samples_[j] == samples_[i]) j++;
+        rates_.push_back(samples_[i]);
+        rateWeights_.push_back((double)(j - i) / (double)(samples_.size() + 1));
+        i = j;
+    }
+}
+
+namespace {
+// P(X <= k) for X ~ Binomial(n, f), summed in log space: (1 - f)^n alone underflows for large n f.
+double binomialCdf(int k, int n, double f) {
+    if (k < 0) return 0.0;
+    if (k >= n || f <= 0) return 1.0;
+    if (f >= 1) return 0.0;
+    const double logRatio = std::log(f) - std::log1p(-f);
+    double logTerm = n * std::log1p(-f), largest = logTerm;
+    std::vector<double> logs(1, logTerm);
+    for (int j = 0; j < k; j++) {
+        logTerm += std::log((double)(n - j) / (j + 1)) + logRatio;
+        logs.push_back(logTerm);
+        largest = std::max(largest, logTerm);
+    }
+    double sum = 0;
+    for (double l : logs) sum += std::exp(l - largest);
+    return std::min(1.0, std::exp(largest) * sum);
+}
+}  // namespace
+
+double OutlierSupportDistribution::supportCdf(int supporters, int candidates, double supportLimit) const {
+    if (supporters < 0) return 0.0;
+    if (candidates <= 0) return 1.0;
+    // Beyond the limit: not even a model at the limit rate gets that many supporters but by a
+    // 1/1000 chance. Hoeffding's bound decides the clear cases without the sum:
+    // P(X > m L + t) <= exp(-2 t^2 / m) < 1/1000 for t^2 > m ln(1000) / 2.
+    const double m = candidates;
+    if (supporters > m * supportLimit + std::sqrt(0.5 * std::log(1000.0) * m)) return 1.0;
+    if (1.0 - binomialCdf(supporters, candidates, supportLimit) < 1e-3) return 1.0;
+    double p = binomialCdf(supporters, candidates, supportLimit) / (double)(samples_.size() + 1);
+    for (size_t i = 0; i < rates_.size(); i++)
+        p += rateWeights_[i] * binomialCdf(supporters, candidates, rates_[i]);
+    return std::min(p, 1.0);
 }
 
 Ptr<OutlierSupportDistribution> OutlierSupportDistribution::load(const String& filename) {
@@ -51,8 +94,7 @@ double OutlierSupportDistribution::cdf(double fraction, double supportLimit) con
 double modelQuality(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
                     int iterations, double supportLimit) {
     if (numCorrespondences <= 2 || bestSupport < 3) return 0.0;
-    const double fraction = (double)(bestSupport - 1 - 2) / (double)(numCorrespondences - 2);
-    const double p = pom.cdf(fraction, supportLimit);
+    const double p = pom.supportCdf(bestSupport - 1 - 2, numCorrespondences - 2, supportLimit);
     if (p >= 1.0) return 1.0;
     return std::pow(p, (double)std::max(1, iterations));
 }

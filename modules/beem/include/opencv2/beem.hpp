@@ -63,8 +63,10 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     CV_PROP_RW int maxInnerSample;
     /** I_LO, exploitation iterations without improvement before leaving the state. Default 10. */
     CV_PROP_RW int maxNoImprovement;
-    /** Support fraction |S|/|C| above which a model cannot be an outlier model: P_om = 1 there.
-        Default 0.035. */
+    /** Support rate |S|/|C| above which a model cannot be an outlier model (the paper's 0.035):
+        P_om = 1 once even an outlier model of this rate would have fewer chance supporters than
+        the best model but for a 1/1000 chance (at large |C|, just above the rate; at small |C|,
+        a few more supporters). Default 0.035. */
     CV_PROP_RW double outlierSupportLimit;
     /** N_R, the number of CDF equations of the inlier-rate least-squares fit. Default 20. */
     CV_PROP_RW int cdfPoints;

@@ -100,17 +100,29 @@ public:
     const std::vector<float>& samples() const { return samples_; }
 
     /** P_om(fraction): probability that an outlier model has at most this fraction of chance
-        supporters; 1 at and above @p supportLimit. */
+        supporters; 1 at and above @p supportLimit. The large-|C| form: see supportCdf(). */
     double cdf(double fraction, double supportLimit) const;
 
+    /** P_om for a finite set: the probability that an outlier model has at most @p supporters chance
+        supporters among @p candidates correspondences. The learned fractions are taken as the
+        rates of outlier models (with the one extra at @p supportLimit), and the count of a model
+        of rate f is Binomial(candidates, f): for thousands of candidates this is cdf() of the
+        fraction, for tens it is not, as two chance supporters out of 50 already pass a limit of
+        0.035. It is 1 when even a model at the limit rate would have more supporters with
+        probability below 1/1000, the finite-set form of the paper's "beyond the limit". */
+    double supportCdf(int supporters, int candidates, double supportLimit) const;
+
 private:
-    std::vector<float> samples_;  // sorted
+    std::vector<float> samples_;       // sorted
+    std::vector<float> rates_;         // the distinct samples
+    std::vector<double> rateWeights_;  // and their shares of samples + 1
 };
 
-/** @brief P_q = P_om((N_best - 1) / N)^I, the probability that the best model is not an outlier model.
+/** @brief P_q = P_om(N_best)^I, the probability that the best model is not an outlier model.
 
-Supports are counted beyond the two correspondences of a 2-SIFT sample, as P_om is:
-the fraction is (N_best - 1 - 2) / (N - 2).
+Supports are counted beyond the two correspondences of a 2-SIFT sample, as P_om is: P_om is
+OutlierSupportDistribution::supportCdf(N_best - 1 - 2, N - 2), the probability that an outlier
+model has fewer chance supporters than the best model (N_best - 2 beyond its sample).
 @param pom P_om
 @param bestSupport N_best, support of the best model
 @param numCorrespondences N = |C|
