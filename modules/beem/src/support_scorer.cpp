@@ -1,7 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "support_scorer.hpp"
 
-#include "fundamental_solvers.hpp"
 #include "precomp.hpp"
 #include "sampson_margins.hpp"
 
@@ -71,13 +70,6 @@ int SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, bool
         ok[i - start] = (unsigned char)all;
     }
     return m;
-}
-
-bool SupportScorer::consistent(const Eigen::Matrix3d& F, int i) const {
-    if (!withinSampson(F, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_)) return false;
-    for (int k = 1; k < 4; k++)
-        if (!withinSampson(F, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i])) return false;
-    return true;
 }
 
 int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar) const {

@@ -25,8 +25,6 @@ public:
         @p bar >= 0 the count stops, and -1 is returned with no members, as soon as the support
         cannot exceed @p bar any more (the caller only wants supports above it). */
     int score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar = -1) const;
-    /** Whether correspondence i is consistent with F. */
-    bool consistent(const Eigen::Matrix3d& F, int i) const;
 
     /** A sequential probability ratio test (Wald; Chum and Matas' R-RANSAC with SPRT) of whether F
         can match a support rate @p epsilon: correspondences are tested in index order (which the
