@@ -6,10 +6,8 @@
 // GCC and Clang on x86 compile a second copy of the loops for AVX2, chosen at run time.
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
 #define BEEM_AVX2_COPY 1
-#define BEEM_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define BEEM_AVX2_COPY 0
-#define BEEM_ALWAYS_INLINE inline
 #endif
 
 namespace cv {
@@ -21,32 +19,13 @@ namespace {
 // The outputs are __restrict (GCC, Clang and MSVC spell it so): GCC 12 gives up on loops with more
 // input streams than it will check against the output at run time.
 template <bool perPoint>
-BEEM_ALWAYS_INLINE void marginsLoop(const double* f, const double* x1, const double* y1, const double* x2,
+BEEM_ALWAYS_INLINE void marginsLoop(const double* fp, const double* x1, const double* y1, const double* x2,
                                     const double* y2, int n, const double* thr2, double* __restrict margin) {
-    const double f00 = f[0], f01 = f[1], f02 = f[2], f10 = f[3], f11 = f[4], f12 = f[5];
-    const double f20 = f[6], f21 = f[7], f22 = f[8];
+    double f[9];  // a local copy, which the output cannot alias
+    for (int k = 0; k < 9; k++) f[k] = fp[k];
     const double uniform = thr2[0];
-    for (int i = 0; i < n; i++) {
-        const double a = f00 * x1[i] + f01 * y1[i] + f02;
-        const double b = f10 * x1[i] + f11 * y1[i] + f12;
-        const double c = f20 * x1[i] + f21 * y1[i] + f22;
-        const double d = f00 * x2[i] + f10 * y2[i] + f20;
-        const double e = f01 * x2[i] + f11 * y2[i] + f21;
-        const double r = x2[i] * a + y2[i] * b + c;
-        const double g = a * a + b * b + d * d + e * e;
-        margin[i] = (perPoint ? thr2[i] : uniform) * g - r * r;
-    }
-}
-
-BEEM_ALWAYS_INLINE double sampsonMargin(const double* f, double x1, double y1, double x2, double y2,
-                                        double thr2) {
-    const double a = f[0] * x1 + f[1] * y1 + f[2];
-    const double b = f[3] * x1 + f[4] * y1 + f[5];
-    const double c = f[6] * x1 + f[7] * y1 + f[8];
-    const double d = f[0] * x2 + f[3] * y2 + f[6];
-    const double e = f[1] * x2 + f[4] * y2 + f[7];
-    const double r = x2 * a + y2 * b + c;
-    return thr2 * (a * a + b * b + d * d + e * e) - r * r;
+    for (int i = 0; i < n; i++)
+        margin[i] = sampsonMargin(f, x1[i], y1[i], x2[i], y2[i], perPoint ? thr2[i] : uniform);
 }
 
 BEEM_ALWAYS_INLINE void consistencyLoop(const double* fp, const double* const x1[4],

@@ -4,9 +4,30 @@
 
 #include <Eigen/Core>
 
+// The loops are inlined into a copy compiled for AVX2 as well, which needs always_inline.
+#if defined(__GNUC__) || defined(__clang__)
+#define BEEM_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define BEEM_ALWAYS_INLINE inline
+#endif
+
 namespace cv {
 namespace beem {
 namespace detail {
+
+/** thr2 g - r^2 for the point (x1, y1) <-> (x2, y2), with r = x2^T F x1 and g its squared gradient,
+    F given by its coefficients row by row (f[3 i + j] = F(i, j)): >= 0 exactly when the squared
+    Sampson distance r^2 / g is at most thr2. */
+BEEM_ALWAYS_INLINE double sampsonMargin(const double* f, double x1, double y1, double x2, double y2,
+                                        double thr2) {
+    const double a = f[0] * x1 + f[1] * y1 + f[2];
+    const double b = f[3] * x1 + f[4] * y1 + f[5];
+    const double c = f[6] * x1 + f[7] * y1 + f[8];
+    const double d = f[0] * x2 + f[3] * y2 + f[6];
+    const double e = f[1] * x2 + f[4] * y2 + f[7];
+    const double r = x2 * a + y2 * b + c;
+    return thr2 * (a * a + b * b + d * d + e * e) - r * r;
+}
 
 /** margin[i] = thr2 g_i - r_i^2 for the points i < n of the arrays (x1, y1) <-> (x2, y2), with
     r_i = x2^T F x1 and g_i its squared gradient: >= 0 exactly when the squared Sampson distance

@@ -52,21 +52,12 @@ int SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, bool
     }
     // Few passed: their other three points, gathered without branches and all tested, which costs
     // less than the mispredicted exits of testing them one by one.
-    const double f00 = F(0, 0), f01 = F(0, 1), f02 = F(0, 2), f10 = F(1, 0), f11 = F(1, 1), f12 = F(1, 2);
-    const double f20 = F(2, 0), f21 = F(2, 1), f22 = F(2, 2);
+    const double f[9] = {F(0, 0), F(0, 1), F(0, 2), F(1, 0), F(1, 1), F(1, 2), F(2, 0), F(2, 1), F(2, 2)};
     for (int t = 0; t < m; t++) {
         const int i = passed[t];
         bool all = true;
-        for (int k = 1; k < 4; k++) {
-            const double x1 = x1_[k][i], y1 = y1_[k][i], x2 = x2_[k][i], y2 = y2_[k][i];
-            const double a = f00 * x1 + f01 * y1 + f02;
-            const double b = f10 * x1 + f11 * y1 + f12;
-            const double c = f20 * x1 + f21 * y1 + f22;
-            const double d = f00 * x2 + f10 * y2 + f20;
-            const double e = f01 * x2 + f11 * y2 + f21;
-            const double r = x2 * a + y2 * b + c;
-            all &= r * r <= offThreshold2_[i] * (a * a + b * b + d * d + e * e);
-        }
+        for (int k = 1; k < 4; k++)
+            all &= sampsonMargin(f, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i]) >= 0;
         ok[i - start] = (unsigned char)all;
     }
     return m;
