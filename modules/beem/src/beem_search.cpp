@@ -129,17 +129,14 @@ Model BEEMSearch::run(BEEMReport& report) {
             }
         }
 
-        // P_q = P_om^I (modelQuality), with P_om computed again only when the best support changes:
-        // for a small support it is a binomial mixture over the learned rates.
+        // P_q = P_om^I, with P_om computed again only when the best support changes: for a small
+        // support it is a binomial mixture over the learned rates.
         const int bestSize = (int)best.support.size();
         if (bestSize != pomSupport) {
             pomSupport = bestSize;
-            pomOfBest = bestSize < 3 || n <= 2
-                            ? 0.0
-                            : pom_.supportCdf(bestSize - 1 - 2, n - 2, params_.outlierSupportLimit);
+            pomOfBest = bestModelPom(pom_, bestSize, n, params_.outlierSupportLimit);
         }
-        const int explorations = report.globalExplorations + report.localExplorations;
-        quality = pomOfBest >= 1.0 ? 1.0 : std::pow(pomOfBest, (double)std::max(1, explorations));
+        quality = modelQuality(pomOfBest, report.globalExplorations + report.localExplorations);
         termination.update(updated, quality, (int)best.support.size());
         if (termination.done()) {
             report.stopReason = BEEMReport::STOP_CONVERGED;

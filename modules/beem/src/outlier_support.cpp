@@ -91,12 +91,20 @@ double OutlierSupportDistribution::cdf(double fraction, double supportLimit) con
     return (double)below / (double)(samples_.size() + 1);
 }
 
+double bestModelPom(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
+                    double supportLimit) {
+    if (numCorrespondences <= 2 || bestSupport < 3) return 0.0;
+    return pom.supportCdf(bestSupport - 1 - 2, numCorrespondences - 2, supportLimit);
+}
+
+double modelQuality(double bestModelPom, int iterations) {
+    if (bestModelPom >= 1.0) return 1.0;
+    return std::pow(bestModelPom, (double)std::max(1, iterations));
+}
+
 double modelQuality(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
                     int iterations, double supportLimit) {
-    if (numCorrespondences <= 2 || bestSupport < 3) return 0.0;
-    const double p = pom.supportCdf(bestSupport - 1 - 2, numCorrespondences - 2, supportLimit);
-    if (p >= 1.0) return 1.0;
-    return std::pow(p, (double)std::max(1, iterations));
+    return modelQuality(bestModelPom(pom, bestSupport, numCorrespondences, supportLimit), iterations);
 }
 
 void BEEMTermination::update(bool bestUpdated, double quality, int bestSupport) {

@@ -132,6 +132,14 @@ model has fewer chance supporters than the best model (N_best - 2 beyond its sam
 CV_EXPORTS double modelQuality(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
                                int iterations, double supportLimit);
 
+/** @brief P_om(N_best), the factor of modelQuality that does not change with I (0 when the best
+model has no support beyond its sample). A search computes it again only when N_best changes. */
+CV_EXPORTS double bestModelPom(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
+                               double supportLimit);
+
+/** @brief P_q = bestModelPom^I: 1 when P_om is 1, whatever I. */
+CV_EXPORTS double modelQuality(double bestModelPom, int iterations);
+
 /** @brief The stopping rule of Section VI.
 
 The search ends once, in the last |C| - |S_best| exploration samples, S_best was not updated and P_q
