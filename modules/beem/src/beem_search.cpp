@@ -61,6 +61,7 @@ Model BEEMSearch::run(BEEMReport& report) {
     int pomSupport = -1;
     report.stopReason = BEEMReport::STOP_MAX_ITERATIONS;
     const double logFailure = std::log(1.0 - params_.confidence);
+    const double badFraction = sprtBadFraction(n);
 
     while (report.iterations < params_.maxIterations) {
         // Model quality estimation chose the state: local exploration with probability P_q.
@@ -101,7 +102,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screen && epsilon > 0 && epsilon < 1) {
-                if (!scorer_.sequentialTest(F[m], epsilon, sprtBadFraction(n) * epsilon, kSprtLogA)) {
+                if (!scorer_.sequentialTest(F[m], epsilon, badFraction * epsilon, kSprtLogA)) {
                     report.sprtRejections++;
                     continue;
                 }
