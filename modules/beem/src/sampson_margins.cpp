@@ -3,11 +3,14 @@
 
 #include "precomp.hpp"
 
-// GCC and Clang on x86 compile a second copy of the loops for AVX2, chosen at run time.
+// GCC and Clang on x86 compile a second copy of the loops for AVX2, chosen at run time; elsewhere
+// the second copy is the same as the first and never chosen.
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
 #define BEEM_AVX2_COPY 1
+#define BEEM_TARGET_AVX2 __attribute__((target("avx2")))
 #else
 #define BEEM_AVX2_COPY 0
+#define BEEM_TARGET_AVX2
 #endif
 
 namespace cv {
@@ -55,19 +58,10 @@ void consistencyDefault(const double* f, const double* const x1[4], const double
     consistencyLoop(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
 }
 
-#if BEEM_AVX2_COPY
-__attribute__((target("avx2"))) void consistencyAvx2(const double* f, const double* const x1[4],
-                                                     const double* const y1[4], const double* const x2[4],
-                                                     const double* const y2[4], int n, double thr2,
-                                                     const double* thr2Extra, double* least) {
+BEEM_TARGET_AVX2 void consistencyAvx2(const double* f, const double* const x1[4], const double* const y1[4],
+                                      const double* const x2[4], const double* const y2[4], int n,
+                                      double thr2, const double* thr2Extra, double* least) {
     consistencyLoop(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
-}
-#endif
-
-bool haveAvx2() {
-    // OpenCV's CPU detection, which also honours OPENCV_CPU_DISABLE.
-    static const bool avx2 = BEEM_AVX2_COPY && checkHardwareSupport(CV_CPU_AVX2);
-    return avx2;
 }
 
 void marginsDefault(const double* f, const double* x1, const double* y1, const double* x2, const double* y2,
@@ -78,52 +72,41 @@ void marginsDefault(const double* f, const double* x1, const double* y1, const d
         marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
 }
 
-#if BEEM_AVX2_COPY
-__attribute__((target("avx2"))) void marginsAvx2(const double* f, const double* x1, const double* y1,
-                                                 const double* x2, const double* y2, int n,
-                                                 const double* thr2, bool perPoint, double* margin) {
+BEEM_TARGET_AVX2 void marginsAvx2(const double* f, const double* x1, const double* y1, const double* x2,
+                                  const double* y2, int n, const double* thr2, bool perPoint,
+                                  double* margin) {
     if (perPoint)
         marginsLoop<true>(f, x1, y1, x2, y2, n, thr2, margin);
     else
         marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
 }
-#endif
 
-void margins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2, const double* y2,
-             int n, const double* thr2, bool perPoint, double* margin) {
-    const double f[9] = {F(0, 0), F(0, 1), F(0, 2), F(1, 0), F(1, 1), F(1, 2), F(2, 0), F(2, 1), F(2, 2)};
-#if BEEM_AVX2_COPY
-    if (haveAvx2()) {
-        marginsAvx2(f, x1, y1, x2, y2, n, thr2, perPoint, margin);
-        return;
-    }
-#endif
-    marginsDefault(f, x1, y1, x2, y2, n, thr2, perPoint, margin);
+/** Calls the copy of a loop for this CPU with F's coefficients row by row, then @p args. */
+template <typename Loop, typename... Args>
+void run(Loop baseline, Loop avx2, const Eigen::Matrix3d& F, Args... args) {
+    // OpenCV's CPU detection, which also honours OPENCV_CPU_DISABLE.
+    static const bool useAvx2 = BEEM_AVX2_COPY && checkHardwareSupport(CV_CPU_AVX2);
+    double f[9];
+    rowMajorCoefficients(F, f);
+    (useAvx2 ? avx2 : baseline)(f, args...);
 }
 
 }  // namespace
 
 void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
                     const double* y2, int n, double thr2, double* margin) {
-    margins(F, x1, y1, x2, y2, n, &thr2, false, margin);
+    run(marginsDefault, marginsAvx2, F, x1, y1, x2, y2, n, (const double*)&thr2, false, margin);
 }
 
 void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
                     const double* y2, int n, const double* thr2, double* margin) {
-    margins(F, x1, y1, x2, y2, n, thr2, true, margin);
+    run(marginsDefault, marginsAvx2, F, x1, y1, x2, y2, n, thr2, true, margin);
 }
 
 void siftConsistency(const Eigen::Matrix3d& F, const double* const x1[4], const double* const y1[4],
                      const double* const x2[4], const double* const y2[4], int n, double thr2,
                      const double* thr2Extra, double* least) {
-    const double f[9] = {F(0, 0), F(0, 1), F(0, 2), F(1, 0), F(1, 1), F(1, 2), F(2, 0), F(2, 1), F(2, 2)};
-#if BEEM_AVX2_COPY
-    if (haveAvx2()) {
-        consistencyAvx2(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
-        return;
-    }
-#endif
-    consistencyDefault(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
+    run(consistencyDefault, consistencyAvx2, F, x1, y1, x2, y2, n, thr2, thr2Extra, least);
 }
 
 }  // namespace detail

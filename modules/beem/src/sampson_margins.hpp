@@ -15,6 +15,12 @@ namespace cv {
 namespace beem {
 namespace detail {
 
+/** f[3 i + j] = F(i, j): the coefficient form the loops below take. */
+inline void rowMajorCoefficients(const Eigen::Matrix3d& F, double f[9]) {
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) f[3 * i + j] = F(i, j);
+}
+
 /** thr2 g - r^2 for the point (x1, y1) <-> (x2, y2), with r = x2^T F x1 and g its squared gradient,
     F given by its coefficients row by row (f[3 i + j] = F(i, j)): >= 0 exactly when the squared
     Sampson distance r^2 / g is at most thr2. */

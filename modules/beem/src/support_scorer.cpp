@@ -52,7 +52,8 @@ int SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, bool
     }
     // Few passed: their other three points, gathered without branches and all tested, which costs
     // less than the mispredicted exits of testing them one by one.
-    const double f[9] = {F(0, 0), F(0, 1), F(0, 2), F(1, 0), F(1, 1), F(1, 2), F(2, 0), F(2, 1), F(2, 2)};
+    double f[9];
+    rowMajorCoefficients(F, f);
     for (int t = 0; t < m; t++) {
         const int i = passed[t];
         bool all = true;
