@@ -37,15 +37,17 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
 }
 
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
-                     std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
+                     SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
     buffer.clear();
     if (support.size() < 2) return 0;
     if (support.size() < 8) {
         for (int i : support) addFour(corr[i], buffer);
         return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);
     }
-    for (int i : support) addCentre(corr[i], buffer);
-    return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F);
+    moments.moveTo(corr, support);
+    if (!moments.valid()) return 0;
+    return fundamentalFromNormalMatrix(moments.normalMatrix(), moments.normalization1(),
+                                       moments.normalization2(), true, F);
 }
 
 }  // namespace detail

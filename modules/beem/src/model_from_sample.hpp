@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fundamental_solvers.hpp"
+#include "support_moments.hpp"
 #include "two_sift_points.hpp"
 
 namespace cv {
@@ -20,10 +21,11 @@ namespace detail {
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
                     std::vector<PointPair>& buffer, Eigen::Matrix3d F[3]);
 
-/** The linear fit on a support set: normalized eight-point with rank 2 on the centres, or the
-    2-SIFT-NSC rule when the set has fewer than eight members. Returns 0 or 1. */
+/** The linear fit on a support set (increasing indices): normalized eight-point with rank 2 on the
+    centres, from @p moments moved to this set, or the 2-SIFT-NSC rule when the set has fewer than
+    eight members. Returns 0 or 1. */
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
-                     std::vector<PointPair>& buffer, Eigen::Matrix3d& F);
+                     SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F);
 
 }  // namespace detail
 }  // namespace beem
