@@ -354,5 +354,45 @@ TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
     EXPECT_GE(nearThreshold, 50) << "too few correspondences near the threshold for the test to tell";
 }
 
+TEST(BEEM_SiftSupport, decides_near_ties_in_double_precision) {
+    // The scorer's vectorised loops run in floats and leave to doubles every point within a bound
+    // of their rounding error of the threshold. Thresholds a relative 3e-7 either side of a point's
+    // own Sampson distance put that point inside the float error (about 1e-5 here) and far outside
+    // the double one: the members must still be exactly what isSiftConsistent finds in doubles.
+    SyntheticSceneParams p;
+    p.inlierRate = 0.9;  // most centres pass: blocks are tested all four points at once
+    p.seed = 11;
+    const TwoViewCase c = makeSyntheticScene(p);
+    const Matx33d F(c.F);
+    int flips = 0;  // ties where the correspondence's verdict changes across its two thresholds
+    for (size_t i = 0; i < c.labels.size() && flips < 60; i += 7) {
+        if (!c.labels[i]) continue;
+        Point2d p1[4], p2[4];
+        twoSiftPoints(c.keypoints1[i], 2.625, p1);
+        twoSiftPoints(c.keypoints2[i], 2.625, p2);
+        for (int k = 0; k < 4; k++) {
+            // The extra points' threshold is threshold * sqrt(s1 s2), s = size / 2.
+            const double scale =
+                k == 0 ? 1.0 : 0.5 * std::sqrt((double)c.keypoints1[i].size * c.keypoints2[i].size);
+            const double tie = sampsonDistance(F, p1[k], p2[k]) / scale;
+            bool verdict[2];
+            for (int side = 0; side < 2; side++) {
+                const double threshold = tie * (side ? 1 + 3e-7 : 1 - 3e-7);
+                const SiftSupport support(c.keypoints1, c.keypoints2, threshold, 2.625);
+                std::vector<int> expected, members;
+                for (size_t j = 0; j < c.ratios.size(); j++)
+                    if (isSiftConsistent(F, c.keypoints1[j], c.keypoints2[j], threshold, 2.625))
+                        expected.push_back((int)j);
+                support.members(F, members);
+                ASSERT_EQ(expected, members)
+                    << "correspondence " << i << ", point " << k << ", side " << side;
+                verdict[side] = std::binary_search(expected.begin(), expected.end(), (int)i);
+            }
+            flips += verdict[0] != verdict[1];
+        }
+    }
+    EXPECT_GE(flips, 20) << "too few ties that decide a verdict for the test to tell";
+}
+
 }  // namespace
 }  // namespace opencv_test

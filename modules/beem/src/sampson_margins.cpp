@@ -81,14 +81,71 @@ BEEM_TARGET_AVX2 void marginsAvx2(const double* f, const double* x1, const doubl
         marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
 }
 
+BEEM_ALWAYS_INLINE void centreBoundsLoop(const FloatModel& model, const float* x1, const float* y1,
+                                         const float* x2, const float* y2, int n, float thr2,
+                                         float* __restrict lo, float* __restrict hi) {
+    const FloatModel m = model;  // a local copy, which the outputs cannot alias
+    for (int i = 0; i < n; i++) floatMarginBounds(m, x1[i], y1[i], x2[i], y2[i], thr2, lo[i], hi[i]);
+}
+
+BEEM_ALWAYS_INLINE void consistencyBoundsLoop(const FloatModel& model, const float* const x1[4],
+                                              const float* const y1[4], const float* const x2[4],
+                                              const float* const y2[4], int n, float thr2,
+                                              const float* thr2Extra, float* __restrict lo,
+                                              float* __restrict hi) {
+    const FloatModel m = model;
+    const float *x10 = x1[0], *y10 = y1[0], *x20 = x2[0], *y20 = y2[0];
+    const float *x11 = x1[1], *y11 = y1[1], *x21 = x2[1], *y21 = y2[1];
+    const float *x12 = x1[2], *y12 = y1[2], *x22 = x2[2], *y22 = y2[2];
+    const float *x13 = x1[3], *y13 = y1[3], *x23 = x2[3], *y23 = y2[3];
+    for (int i = 0; i < n; i++) {
+        const float t = thr2Extra[i];
+        float l0, h0, l1, h1, l2, h2, l3, h3;
+        floatMarginBounds(m, x10[i], y10[i], x20[i], y20[i], thr2, l0, h0);
+        floatMarginBounds(m, x11[i], y11[i], x21[i], y21[i], t, l1, h1);
+        floatMarginBounds(m, x12[i], y12[i], x22[i], y22[i], t, l2, h2);
+        floatMarginBounds(m, x13[i], y13[i], x23[i], y23[i], t, l3, h3);
+        lo[i] = std::min(std::min(l0, l1), std::min(l2, l3));
+        hi[i] = std::min(std::min(h0, h1), std::min(h2, h3));
+    }
+}
+
+void centreBoundsDefault(const FloatModel& model, const float* x1, const float* y1, const float* x2,
+                         const float* y2, int n, float thr2, float* lo, float* hi) {
+    centreBoundsLoop(model, x1, y1, x2, y2, n, thr2, lo, hi);
+}
+
+BEEM_TARGET_AVX2 void centreBoundsAvx2(const FloatModel& model, const float* x1, const float* y1,
+                                       const float* x2, const float* y2, int n, float thr2, float* lo,
+                                       float* hi) {
+    centreBoundsLoop(model, x1, y1, x2, y2, n, thr2, lo, hi);
+}
+
+void consistencyBoundsDefault(const FloatModel& model, const float* const x1[4], const float* const y1[4],
+                              const float* const x2[4], const float* const y2[4], int n, float thr2,
+                              const float* thr2Extra, float* lo, float* hi) {
+    consistencyBoundsLoop(model, x1, y1, x2, y2, n, thr2, thr2Extra, lo, hi);
+}
+
+BEEM_TARGET_AVX2 void consistencyBoundsAvx2(const FloatModel& model, const float* const x1[4],
+                                            const float* const y1[4], const float* const x2[4],
+                                            const float* const y2[4], int n, float thr2,
+                                            const float* thr2Extra, float* lo, float* hi) {
+    consistencyBoundsLoop(model, x1, y1, x2, y2, n, thr2, thr2Extra, lo, hi);
+}
+
+// OpenCV's CPU detection, which also honours OPENCV_CPU_DISABLE.
+bool useAvx2() {
+    static const bool use = BEEM_AVX2_COPY && checkHardwareSupport(CV_CPU_AVX2);
+    return use;
+}
+
 /** Calls the copy of a loop for this CPU with F's coefficients row by row, then @p args. */
 template <typename Loop, typename... Args>
 void run(Loop baseline, Loop avx2, const Eigen::Matrix3d& F, Args... args) {
-    // OpenCV's CPU detection, which also honours OPENCV_CPU_DISABLE.
-    static const bool useAvx2 = BEEM_AVX2_COPY && checkHardwareSupport(CV_CPU_AVX2);
     double f[9];
     rowMajorCoefficients(F, f);
-    (useAvx2 ? avx2 : baseline)(f, args...);
+    (useAvx2() ? avx2 : baseline)(f, args...);
 }
 
 }  // namespace
@@ -107,6 +164,18 @@ void siftConsistency(const Eigen::Matrix3d& F, const double* const x1[4], const 
                      const double* const x2[4], const double* const y2[4], int n, double thr2,
                      const double* thr2Extra, double* least) {
     run(consistencyDefault, consistencyAvx2, F, x1, y1, x2, y2, n, thr2, thr2Extra, least);
+}
+
+void centreBounds(const FloatModel& model, const float* x1, const float* y1, const float* x2, const float* y2,
+                  int n, float thr2, float* lo, float* hi) {
+    (useAvx2() ? centreBoundsAvx2 : centreBoundsDefault)(model, x1, y1, x2, y2, n, thr2, lo, hi);
+}
+
+void siftConsistencyBounds(const FloatModel& model, const float* const x1[4], const float* const y1[4],
+                           const float* const x2[4], const float* const y2[4], int n, float thr2,
+                           const float* thr2Extra, float* lo, float* hi) {
+    (useAvx2() ? consistencyBoundsAvx2 : consistencyBoundsDefault)(model, x1, y1, x2, y2, n, thr2, thr2Extra,
+                                                                   lo, hi);
 }
 
 }  // namespace detail

@@ -24,39 +24,163 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     }
     offThreshold2_.resize(n_);
     for (int i = 0; i < n_; i++) offThreshold2_[i] = corr[i].offThreshold2;
+
+    // The float frame: the centroid of each view's centres, and one scale for both views (so that
+    // the gradient, hence the threshold, scales by one factor) that brings the spread to order one.
+    double sum[4] = {0, 0, 0, 0};
+    for (int i = 0; i < n_; i++) {
+        sum[0] += x1_[0][i];
+        sum[1] += y1_[0][i];
+        sum[2] += x2_[0][i];
+        sum[3] += y2_[0][i];
+    }
+    const double count = std::max(1, n_);
+    centre1_[0] = sum[0] / count;
+    centre1_[1] = sum[1] / count;
+    centre2_[0] = sum[2] / count;
+    centre2_[1] = sum[3] / count;
+    double spread = 0;
+    for (int i = 0; i < n_; i++)
+        spread = std::max(
+            spread, std::max(std::max(std::abs(x1_[0][i] - centre1_[0]), std::abs(y1_[0][i] - centre1_[1])),
+                             std::max(std::abs(x2_[0][i] - centre2_[0]), std::abs(y2_[0][i] - centre2_[1]))));
+    scale_ = spread > 0 && std::isfinite(spread) ? 1.0 / spread : 1.0;
+    for (int j = 0; j < 4; j++) maxFloat_[j] = maxPixel_[j] = 0;
+    for (int k = 0; k < 4; k++) {
+        fx1_[k].resize(n_);
+        fy1_[k].resize(n_);
+        fx2_[k].resize(n_);
+        fy2_[k].resize(n_);
+        for (int i = 0; i < n_; i++) {
+            fx1_[k][i] = (float)((x1_[k][i] - centre1_[0]) * scale_);
+            fy1_[k][i] = (float)((y1_[k][i] - centre1_[1]) * scale_);
+            fx2_[k][i] = (float)((x2_[k][i] - centre2_[0]) * scale_);
+            fy2_[k][i] = (float)((y2_[k][i] - centre2_[1]) * scale_);
+            const float floats[4] = {fx1_[k][i], fy1_[k][i], fx2_[k][i], fy2_[k][i]};
+            const double pixels[4] = {x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i]};
+            for (int j = 0; j < 4; j++) {
+                maxFloat_[j] = std::max(maxFloat_[j], (double)std::abs(floats[j]));
+                maxPixel_[j] = std::max(maxPixel_[j], std::abs(pixels[j]));
+            }
+        }
+    }
+    fThr2_ = (float)(thr2_ * scale_ * scale_);
+    fOffThreshold2_.resize(n_);
+    for (int i = 0; i < n_; i++) fOffThreshold2_[i] = (float)(offThreshold2_[i] * scale_ * scale_);
 }
 
-int SupportScorer::verdicts(const Eigen::Matrix3d& F, int start, int count, bool dense,
-                            unsigned char* ok) const {
-    double margin[kBlock];
+FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
+    // x = x~ / scale + centre in each view, so F~ = T2^T F T1 gives the same x2^T F x1, and the
+    // gradient in pixels is scale times the one in the frame: r^2 <= thr2 g becomes
+    // r^2 <= (thr2 scale^2) g~. Both forms are divided by the norm of F~ (the sign of a margin does
+    // not change with the scale of F), which keeps the coefficients of order one.
+    Eigen::Matrix3d T1, T2;
+    T1 << 1 / scale_, 0, centre1_[0], 0, 1 / scale_, centre1_[1], 0, 0, 1;
+    T2 << 1 / scale_, 0, centre2_[0], 0, 1 / scale_, centre2_[1], 0, 0, 1;
+    Eigen::Matrix3d Fn = T2.transpose() * F * T1;
+    const double norm = Fn.norm();
+    FloatModel model;
+    if (!(norm > 0) || !std::isfinite(norm)) {  // no float verdict: every point goes to doubles
+        for (int k = 0; k < 9; k++) model.f[k] = 0;
+        model.g0 = model.r0 = model.r1 = model.p = std::numeric_limits<float>::quiet_NaN();
+        return model;
+    }
+    Fn /= norm;
+    const Eigen::Matrix3d Fp = F / norm;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) model.f[3 * i + j] = (float)Fn(i, j);
+
+    // Rounding error bounds (Higham's gamma_k = k u / (1 - k u), u = 2^-24) from the largest
+    // coordinates. Each term of a, b, c, d, e goes through at most six roundings (the coefficient,
+    // the coordinate, a product, sums), each term of r through six more.
+    const double u = std::ldexp(1.0, -24);
+    const auto gamma = [u](int k) { return k * u / (1 - k * u); };
+    const double* X = maxFloat_;  // |x1|, |y1|, |x2|, |y2|
+    const Eigen::Matrix3d A = Fn.cwiseAbs();
+    const double la = A(0, 0) * X[0] + A(0, 1) * X[1] + A(0, 2);  // sums of |terms| of a, b, c
+    const double lb = A(1, 0) * X[0] + A(1, 1) * X[1] + A(1, 2);
+    const double lc = A(2, 0) * X[0] + A(2, 1) * X[1] + A(2, 2);
+    const double ld = A(0, 0) * X[2] + A(1, 0) * X[3] + A(2, 0);  // and of d, e
+    const double le = A(0, 1) * X[2] + A(1, 1) * X[3] + A(2, 1);
+    const double g6 = gamma(6);
+    const double ea = g6 * la, eb = g6 * lb, ec = g6 * lc, ed = g6 * ld, ee = g6 * le;
+    const double wr = X[2] * (la + ea) + X[3] * (lb + eb) + (lc + ec);
+    const double er = X[2] * ea + X[3] * eb + ec + g6 * wr;  // |r computed - r|
+    // |a computed^2 - a^2| <= e_a (2 l_a + e_a), and so on: the part of g's error that is absolute
+    const double eg = ea * (2 * la + ea) + eb * (2 * lb + eb) + ed * (2 * ld + ed) + ee * (2 * le + ee);
+    // The margin in doubles from pixel coordinates is itself off the exact one by a bound of the
+    // same form with u = 2^-53 and the pixel coordinates; 1e-13 is far above it.
+    const double* P = maxPixel_;
+    const Eigen::Matrix3d B = Fp.cwiseAbs();
+    const double pa = B(0, 0) * P[0] + B(0, 1) * P[1] + B(0, 2);
+    const double pb = B(1, 0) * P[0] + B(1, 1) * P[1] + B(1, 2);
+    const double pc = B(2, 0) * P[0] + B(2, 1) * P[1] + B(2, 2);
+    const double pd = B(0, 0) * P[2] + B(1, 0) * P[3] + B(2, 0);
+    const double pe = B(0, 1) * P[2] + B(1, 1) * P[3] + B(2, 1);
+    const double pixelG = pa * pa + pb * pb + pd * pd + pe * pe;
+    const double pixelR = P[2] * pa + P[3] * pb + pc;
+    const double inDoubles = 1e-13;
+    // m = t g - r^2: t e_g + e_r (2 |r| + e_r) for the errors of g and r, gamma_11 t g for g's
+    // roundings relative to itself and t's, gamma_3 r^2 for the square and the difference (taken as
+    // gamma_11 too). Every constant is doubled, which covers the roundings of the bound's own
+    // evaluation in floats.
+    model.g0 = (float)(2 * (eg + inDoubles * pixelG / (scale_ * scale_)));
+    model.r0 = (float)(2 * (er * er + inDoubles * pixelR * pixelR));
+    model.r1 = (float)(2 * 2 * er);
+    model.p = (float)(2 * gamma(11));
+    return model;
+}
+
+bool SupportScorer::consistent(const double* f, int i) const {
+    bool all = sampsonMargin(f, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_) >= 0;
+    for (int k = 1; k < 4; k++)
+        all &= sampsonMargin(f, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i]) >= 0;
+    return all;
+}
+
+int SupportScorer::verdicts(const Eigen::Matrix3d& F, const FloatModel& model, int start, int count,
+                            bool dense, unsigned char* ok) const {
+    float lo[kBlock], hi[kBlock];
+    double f[9];
+    rowMajorCoefficients(F, f);
     if (dense) {
         // Most centres pass: all four points of the whole block in one vectorised pass.
-        const double* x1[4] = {&x1_[0][start], &x1_[1][start], &x1_[2][start], &x1_[3][start]};
-        const double* y1[4] = {&y1_[0][start], &y1_[1][start], &y1_[2][start], &y1_[3][start]};
-        const double* x2[4] = {&x2_[0][start], &x2_[1][start], &x2_[2][start], &x2_[3][start]};
-        const double* y2[4] = {&y2_[0][start], &y2_[1][start], &y2_[2][start], &y2_[3][start]};
-        siftConsistency(F, x1, y1, x2, y2, count, thr2_, &offThreshold2_[start], margin);
-        int m = 0;
+        const float* x1[4] = {&fx1_[0][start], &fx1_[1][start], &fx1_[2][start], &fx1_[3][start]};
+        const float* y1[4] = {&fy1_[0][start], &fy1_[1][start], &fy1_[2][start], &fy1_[3][start]};
+        const float* x2[4] = {&fx2_[0][start], &fx2_[1][start], &fx2_[2][start], &fx2_[3][start]};
+        const float* y2[4] = {&fy2_[0][start], &fy2_[1][start], &fy2_[2][start], &fy2_[3][start]};
+        siftConsistencyBounds(model, x1, y1, x2, y2, count, fThr2_, &fOffThreshold2_[start], lo, hi);
+        int m = 0, unsure = 0;
         for (int j = 0; j < count; j++) {
-            ok[j] = margin[j] >= 0;
+            ok[j] = lo[j] > 0;
             m += ok[j];
+            unsure += !(lo[j] > 0) & !(hi[j] < 0);
+        }
+        if (unsure) {  // within the float bound of the threshold (or NaN): doubles decide
+            for (int j = 0; j < count; j++) {
+                if (!(lo[j] > 0) && !(hi[j] < 0)) {
+                    ok[j] = consistent(f, start + j);
+                    m += ok[j];
+                }
+            }
         }
         return m;
     }
-    sampsonMargins(F, &x1_[0][start], &y1_[0][start], &x2_[0][start], &y2_[0][start], count, thr2_, margin);
+    centreBounds(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start], &fy2_[0][start], count, fThr2_, lo,
+                 hi);
     int passed[kBlock], m = 0;
     for (int j = 0; j < count; j++) {
         ok[j] = 0;
         passed[m] = start + j;
-        m += margin[j] >= 0;
+        m += !(hi[j] < 0);  // every centre the float pass does not rule out
     }
     // Few passed: their other three points, gathered without branches and all tested, which costs
-    // less than the mispredicted exits of testing them one by one.
-    double f[9];
-    rowMajorCoefficients(F, f);
+    // less than the mispredicted exits of testing them one by one. A centre the float pass could
+    // not accept is tested again in doubles.
     for (int t = 0; t < m; t++) {
         const int i = passed[t];
-        bool all = true;
+        bool all =
+            lo[i - start] > 0 || sampsonMargin(f, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_) >= 0;
         for (int k = 1; k < 4; k++)
             all &= sampsonMargin(f, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i]) >= 0;
         ok[i - start] = (unsigned char)all;
@@ -71,13 +195,14 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
     }
     if (members) members->resize(n_);
     int* out = members ? members->data() : nullptr;
+    const FloatModel model = floatModel(F);
     int count = 0;
     unsigned char ok[kBlock];
     bool dense = false;
     for (int start = 0; start < n_; start += kBlock) {
         const int size = std::min(kBlock, n_ - start);
         // The centres that passed in a block choose how the next one is tested.
-        dense = 2 * verdicts(F, start, size, dense, ok) >= size;
+        dense = 2 * verdicts(F, model, start, size, dense, ok) >= size;
         if (out) {
             for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
                 out[count] = start + j;
@@ -103,11 +228,12 @@ bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, dou
     double evidence = 0;  // log-likelihood ratio of "bad" over "good"
     // The test decides after tens of correspondences: blocks this small waste few tests.
     const int block = 16;
+    const FloatModel model = floatModel(F);
     unsigned char ok[block];
     bool dense = false;
     for (int start = 0; start < n_; start += block) {
         const int size = std::min(block, n_ - start);
-        dense = 2 * verdicts(F, start, size, dense, ok) >= size;
+        dense = 2 * verdicts(F, model, start, size, dense, ok) >= size;
         for (int j = 0; j < size; j++) {
             evidence += ok[j] ? consistentWeight : inconsistentWeight;
             if (evidence >= logA) return false;

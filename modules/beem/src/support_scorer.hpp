@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "sampson_margins.hpp"
 #include "two_sift_points.hpp"
 
 namespace cv {
@@ -15,7 +16,11 @@ namespace detail {
     then the three other points within threshold * sqrt(s s'). The points are kept in contiguous
     arrays (one per point and coordinate) and tested a block at a time: first every centre, in a
     loop the compiler vectorises, because that test rejects nearly every outlier; then the three
-    other points of the centres that passed, without a branch per point. */
+    other points of the centres that passed, without a branch per point.
+    The vectorised loops run in single precision, on coordinates centred and scaled to order one:
+    twice the points per instruction, half the memory. They give a verdict only where a bound on
+    their rounding error allows it; the few points within that bound of the threshold are tested
+    again in double precision, so the verdicts are those of sampsonMargin in doubles, bit for bit. */
 class SupportScorer {
 public:
     SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold);
@@ -38,13 +43,24 @@ private:
     /** ok[j] = 1 when correspondence start + j (j < count <= kBlock) is consistent with F, all four
         points tested together when @p dense (most centres are expected to pass), the centres first
         otherwise. Returns the number that passed: of the centres, or when @p dense of all four points. */
-    int verdicts(const Eigen::Matrix3d& F, int start, int count, bool dense, unsigned char* ok) const;
+    int verdicts(const Eigen::Matrix3d& F, const FloatModel& model, int start, int count, bool dense,
+                 unsigned char* ok) const;
+    /** F for the single-precision pass: in the frame of the float arrays, with its error bound. */
+    FloatModel floatModel(const Eigen::Matrix3d& F) const;
+    /** The double-precision verdict on all four points of correspondence i. */
+    bool consistent(const double* f, int i) const;
 
     static const int kBlock = 64;
     int n_;
     std::vector<double> x1_[4], y1_[4], x2_[4], y2_[4];  // point k of every correspondence
     std::vector<double> offThreshold2_;                  // the extra points' squared thresholds
     double thr2_;
+    // The single-precision copies, in the frame x~ = (x - centre) * scale_ of each view, and the
+    // thresholds in that frame (times scale_^2).
+    std::vector<float> fx1_[4], fy1_[4], fx2_[4], fy2_[4], fOffThreshold2_;
+    float fThr2_;
+    double centre1_[2], centre2_[2], scale_;
+    double maxFloat_[4], maxPixel_[4];  // the largest |x1|, |y1|, |x2|, |y2| of all points, in each frame
 };
 
 }  // namespace detail
