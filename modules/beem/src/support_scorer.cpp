@@ -1,6 +1,8 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "support_scorer.hpp"
 
+#include <limits>
+
 #include "precomp.hpp"
 #include "sampson_margins.hpp"
 
