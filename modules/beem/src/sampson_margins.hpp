@@ -82,7 +82,7 @@ void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1
 /** least[i] = the least of the four margins of correspondence i, its points k = 0..3 being
     (x1[k][i], y1[k][i]) <-> (x2[k][i], y2[k][i]) with threshold thr2 for the centre and thr2Extra[i]
     for the others: >= 0 exactly when the correspondence is SIFT-consistent. One vectorised pass
-    for blocks where most centres pass and testing the other points one by one would not save
+    for blocks where many centres pass and testing the other points one by one would not save
     work. F and the points must be finite (a minimum does not carry a NaN along). */
 void siftConsistency(const Eigen::Matrix3d& F, const double* const x1[4], const double* const y1[4],
                      const double* const x2[4], const double* const y2[4], int n, double thr2,

@@ -41,7 +41,7 @@ public:
 
 private:
     /** ok[j] = 1 when correspondence start + j (j < count <= kBlock) is consistent with F, all four
-        points tested together when @p dense (most centres are expected to pass), the centres first
+        points tested together when @p dense (many centres are expected to pass), the centres first
         otherwise. Returns the number that passed: of the centres, or when @p dense of all four points. */
     int verdicts(const Eigen::Matrix3d& F, const FloatModel& model, int start, int count, bool dense,
                  unsigned char* ok) const;
