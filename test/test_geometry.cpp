@@ -394,5 +394,50 @@ TEST(BEEM_SiftSupport, decides_near_ties_in_double_precision) {
     EXPECT_GE(flips, 20) << "too few ties that decide a verdict for the test to tell";
 }
 
+TEST(BEEM_SiftSupport, decides_near_ties_at_any_coordinate_scale) {
+    // The bound on the float pass's rounding error is derived from the coordinates and F at hand:
+    // it must hold for images from a hundredth of a pixel to 1e5 px across, far from the origin or
+    // not, and for F with entries over six orders of magnitude. Thresholds at a correspondence's
+    // own Sampson distance (a relative 1e-7 off) make the float pass wrong without its bound.
+    RNG rng(5);
+    int tested = 0;
+    for (int trial = 0; trial < 150; trial++) {
+        const double scale = std::pow(10.0, rng.uniform(-2.0, 5.0));
+        const double offset = rng.uniform(0, 2) ? 0.0 : scale * rng.uniform(-50.0, 50.0);
+        Matx33d F;
+        for (int k = 0; k < 9; k++) F.val[k] = rng.gaussian(1.0) * std::pow(10.0, rng.uniform(-3.0, 3.0));
+        const int n = rng.uniform(50, 350);
+        std::vector<KeyPoint> k1(n), k2(n);
+        for (int i = 0; i < n; i++) {
+            const Point2f p1((float)(offset + scale * rng.uniform(0.0, 1.0)),
+                             (float)(offset + scale * rng.uniform(0.0, 1.0)));
+            k1[i] =
+                KeyPoint(p1, (float)(scale * 0.01 * rng.uniform(0.5, 3.0)), (float)rng.uniform(0.0, 360.0));
+            // The second point near the epipolar line of the first.
+            const Vec3d l = F * Vec3d(p1.x, p1.y, 1);
+            const double u = offset + scale * rng.uniform(0.0, 1.0);
+            const double v =
+                (std::abs(l[1]) > 1e-12 ? -(l[0] * u + l[2]) / l[1] : u) + scale * 1e-3 * rng.gaussian(1.0);
+            k2[i] = KeyPoint(Point2f((float)u, (float)v), (float)(scale * 0.01 * rng.uniform(0.5, 3.0)),
+                             (float)rng.uniform(0.0, 360.0));
+        }
+        for (int t = 0; t < 3; t++) {
+            const int i = rng.uniform(0, n);
+            const double threshold =
+                sampsonDistance(F, k1[i].pt, k2[i].pt) * (rng.uniform(0, 2) ? 1 + 1e-7 : 1 - 1e-7);
+            if (!(threshold > 0) || !std::isfinite(threshold)) continue;
+            const SiftSupport support(k1, k2, threshold, 2.625);
+            std::vector<int> expected, members;
+            for (int j = 0; j < n; j++)
+                if (isSiftConsistent(F, k1[j], k2[j], threshold, 2.625)) expected.push_back(j);
+            support.members(F, members);
+            ASSERT_EQ(expected, members)
+                << "trial " << trial << ", image scale " << scale << ", threshold " << threshold;
+            tested++;
+        }
+    }
+    EXPECT_GE(tested, 400);
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -127,7 +127,8 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
     // gamma_11 too). Every constant is doubled, which covers the roundings of the bound's own
     // evaluation in floats.
     model.g0 = (float)(2 * (eg + inDoubles * pixelG / (scale_ * scale_)));
-    model.r0 = (float)(2 * (er * er + inDoubles * pixelR * pixelR));
+    // (A floor keeps the bound from vanishing in float underflow: margins that small go to doubles.)
+    model.r0 = (float)std::max(2 * (er * er + inDoubles * pixelR * pixelR), 1e-30);
     model.r1 = (float)(2 * 2 * er);
     model.p = (float)(2 * gamma(11));
     return model;
