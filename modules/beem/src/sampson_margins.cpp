@@ -21,66 +21,6 @@ namespace {
 
 // The outputs are __restrict (GCC, Clang and MSVC spell it so): GCC 12 gives up on loops with more
 // input streams than it will check against the output at run time.
-template <bool perPoint>
-BEEM_ALWAYS_INLINE void marginsLoop(const double* fp, const double* x1, const double* y1, const double* x2,
-                                    const double* y2, int n, const double* thr2, double* __restrict margin) {
-    double f[9];  // a local copy, which the output cannot alias
-    for (int k = 0; k < 9; k++) f[k] = fp[k];
-    const double uniform = thr2[0];
-    for (int i = 0; i < n; i++)
-        margin[i] = sampsonMargin(f, x1[i], y1[i], x2[i], y2[i], perPoint ? thr2[i] : uniform);
-}
-
-BEEM_ALWAYS_INLINE void consistencyLoop(const double* fp, const double* const x1[4],
-                                        const double* const y1[4], const double* const x2[4],
-                                        const double* const y2[4], int n, double thr2,
-                                        const double* thr2Extra, double* __restrict least) {
-    double f[9];
-    for (int k = 0; k < 9; k++) f[k] = fp[k];
-    const double *x10 = x1[0], *y10 = y1[0], *x20 = x2[0], *y20 = y2[0];
-    const double *x11 = x1[1], *y11 = y1[1], *x21 = x2[1], *y21 = y2[1];
-    const double *x12 = x1[2], *y12 = y1[2], *x22 = x2[2], *y22 = y2[2];
-    const double *x13 = x1[3], *y13 = y1[3], *x23 = x2[3], *y23 = y2[3];
-    for (int i = 0; i < n; i++) {
-        const double t = thr2Extra[i];
-        const double m0 = sampsonMargin(f, x10[i], y10[i], x20[i], y20[i], thr2);
-        const double m1 = sampsonMargin(f, x11[i], y11[i], x21[i], y21[i], t);
-        const double m2 = sampsonMargin(f, x12[i], y12[i], x22[i], y22[i], t);
-        const double m3 = sampsonMargin(f, x13[i], y13[i], x23[i], y23[i], t);
-        // The least of the four margins, in pure double arithmetic so that the loop vectorises.
-        least[i] = std::min(std::min(m0, m1), std::min(m2, m3));
-    }
-}
-
-void consistencyDefault(const double* f, const double* const x1[4], const double* const y1[4],
-                        const double* const x2[4], const double* const y2[4], int n, double thr2,
-                        const double* thr2Extra, double* least) {
-    consistencyLoop(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
-}
-
-BEEM_TARGET_AVX2 void consistencyAvx2(const double* f, const double* const x1[4], const double* const y1[4],
-                                      const double* const x2[4], const double* const y2[4], int n,
-                                      double thr2, const double* thr2Extra, double* least) {
-    consistencyLoop(f, x1, y1, x2, y2, n, thr2, thr2Extra, least);
-}
-
-void marginsDefault(const double* f, const double* x1, const double* y1, const double* x2, const double* y2,
-                    int n, const double* thr2, bool perPoint, double* margin) {
-    if (perPoint)
-        marginsLoop<true>(f, x1, y1, x2, y2, n, thr2, margin);
-    else
-        marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
-}
-
-BEEM_TARGET_AVX2 void marginsAvx2(const double* f, const double* x1, const double* y1, const double* x2,
-                                  const double* y2, int n, const double* thr2, bool perPoint,
-                                  double* margin) {
-    if (perPoint)
-        marginsLoop<true>(f, x1, y1, x2, y2, n, thr2, margin);
-    else
-        marginsLoop<false>(f, x1, y1, x2, y2, n, thr2, margin);
-}
-
 BEEM_ALWAYS_INLINE void centreBoundsLoop(const FloatModel& model, const float* x1, const float* y1,
                                          const float* x2, const float* y2, int n, float thr2,
                                          float* __restrict lo, float* __restrict hi) {
@@ -140,31 +80,7 @@ bool useAvx2() {
     return use;
 }
 
-/** Calls the copy of a loop for this CPU with F's coefficients row by row, then @p args. */
-template <typename Loop, typename... Args>
-void run(Loop baseline, Loop avx2, const Eigen::Matrix3d& F, Args... args) {
-    double f[9];
-    rowMajorCoefficients(F, f);
-    (useAvx2() ? avx2 : baseline)(f, args...);
-}
-
 }  // namespace
-
-void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
-                    const double* y2, int n, double thr2, double* margin) {
-    run(marginsDefault, marginsAvx2, F, x1, y1, x2, y2, n, (const double*)&thr2, false, margin);
-}
-
-void sampsonMargins(const Eigen::Matrix3d& F, const double* x1, const double* y1, const double* x2,
-                    const double* y2, int n, const double* thr2, double* margin) {
-    run(marginsDefault, marginsAvx2, F, x1, y1, x2, y2, n, thr2, true, margin);
-}
-
-void siftConsistency(const Eigen::Matrix3d& F, const double* const x1[4], const double* const y1[4],
-                     const double* const x2[4], const double* const y2[4], int n, double thr2,
-                     const double* thr2Extra, double* least) {
-    run(consistencyDefault, consistencyAvx2, F, x1, y1, x2, y2, n, thr2, thr2Extra, least);
-}
 
 void centreBounds(const FloatModel& model, const float* x1, const float* y1, const float* x2, const float* y2,
                   int n, float thr2, float* lo, float* hi) {
