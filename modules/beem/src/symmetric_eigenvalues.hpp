@@ -69,34 +69,42 @@ struct Tridiagonal9 {
     double smallestLowerBound(double tolerance, double scale) const {
         const double floor = 1e-15 * scale;
         if (countBelow(floor) > 0) return -floor;
+        // det(T - x I) and its first two derivatives from the three-term recurrence of the leading
+        // minors p_i, in units of scale (eigenvalues of order one or less, so no overflow): unlike
+        // the pivots q_i = p_i / p_(i-1), the recurrence needs no division per step, which would
+        // make each step wait for the last. S1 = -p' / p and S2 = (p'^2 - p p'') / p^2 at the end.
+        const double unit = 1.0 / scale;
+        double dn[9], cn[8];
+        for (int i = 0; i < 9; i++) dn[i] = d[i] * unit;
+        for (int i = 0; i < 8; i++) cn[i] = (e[i] * unit) * (e[i] * unit);
         double x = 0;
         for (int it = 0; it < 50; it++) {
-            // From the pivots q_i of T - x I and their first two derivatives in x:
-            // S1 = -(log det)' = -sum q_i' / q_i and S2 = -(log det)'' = sum (q_i'^2 - q_i'' q_i) / q_i^2.
-            double q = d[0] - x, dq = -1, ddq = 0;
-            double r = 1.0 / q;
-            double s1 = -dq * r, s2 = dq * dq * r * r;
+            double p0 = 1, p1 = dn[0] - x, dp0 = 0, dp1 = -1, ddp0 = 0, ddp1 = 0;
+            double least = p1;  // all leading minors > 0: x is below the smallest eigenvalue
             for (int i = 1; i < 9; i++) {
-                const double c = e[i - 1] * e[i - 1];
-                const double cr = c * r, crr = cr * r;
-                const double ddqNext = crr * (ddq - 2 * dq * dq * r);
-                const double dqNext = -1 + crr * dq;
-                q = (d[i] - x) - cr;
-                if (!(q > 0)) return x;  // rounding reached the eigenvalue
-                dq = dqNext;
-                ddq = ddqNext;
-                r = 1.0 / q;
-                s1 -= dq * r;
-                s2 += (dq * dq - ddq * q) * r * r;
+                const double a = dn[i] - x;
+                const double p2 = a * p1 - cn[i - 1] * p0;
+                const double dp2 = a * dp1 - p1 - cn[i - 1] * dp0;
+                const double ddp2 = a * ddp1 - 2 * dp1 - cn[i - 1] * ddp0;
+                p0 = p1;
+                p1 = p2;
+                dp0 = dp1;
+                dp1 = dp2;
+                ddp0 = ddp1;
+                ddp1 = ddp2;
+                least = std::min(least, p1);
             }
-            if (!(s1 > 0) || !std::isfinite(s1)) return x;
+            if (!(least > 0)) return x * scale;  // rounding reached the eigenvalue
+            const double r = 1.0 / p1;
+            const double s1 = -dp1 * r, s2 = (dp1 * dp1 - p1 * ddp1) * r * r;
+            if (!(s1 > 0) || !std::isfinite(s1) || !std::isfinite(s2)) return x * scale;
             if (s1 <= tolerance * x * s2) break;  // lambda_0 - x <= S1 / S2 <= tolerance x
             const double root = std::sqrt(std::max(0.0, 8 * (9 * s2 - s1 * s1)));
             const double step = 9 / (s1 + root);
-            if (!(step > 0) || !std::isfinite(step)) return x;
+            if (!(step > 0) || !std::isfinite(step)) return x * scale;
             x += step;
         }
-        return x;
+        return x * scale;
     }
 
     /** The LDL^T factorization of T - sigma I, for solve(): O(9) where a dense one is O(9^3). A
