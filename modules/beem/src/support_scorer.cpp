@@ -72,39 +72,53 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
 }
 
 FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
-    // x = x~ / scale + centre in each view, so F~ = T2^T F T1 gives the same x2^T F x1, and the
-    // gradient in pixels is scale times the one in the frame: r^2 <= thr2 g becomes
+    // x = x~ / scale + centre in each view (x = T x~), so F~ = T2^T F T1 gives the same x2^T F x1,
+    // and the gradient in pixels is scale times the one in the frame: r^2 <= thr2 g becomes
     // r^2 <= (thr2 scale^2) g~. Both forms are divided by the norm of F~ (the sign of a margin does
     // not change with the scale of F), which keeps the coefficients of order one.
-    Eigen::Matrix3d T1, T2;
-    T1 << 1 / scale_, 0, centre1_[0], 0, 1 / scale_, centre1_[1], 0, 0, 1;
-    T2 << 1 / scale_, 0, centre2_[0], 0, 1 / scale_, centre2_[1], 0, 0, 1;
-    Eigen::Matrix3d Fn = T2.transpose() * F * T1;
-    const double norm = Fn.norm();
+    const double a = 1 / scale_;
+    double G[3][3], Fn[3][3];  // G = F T1, then F~ = T2^T G
+    for (int i = 0; i < 3; i++) {
+        G[i][0] = a * F(i, 0);
+        G[i][1] = a * F(i, 1);
+        G[i][2] = centre1_[0] * F(i, 0) + centre1_[1] * F(i, 1) + F(i, 2);
+    }
+    for (int j = 0; j < 3; j++) {
+        Fn[0][j] = a * G[0][j];
+        Fn[1][j] = a * G[1][j];
+        Fn[2][j] = centre2_[0] * G[0][j] + centre2_[1] * G[1][j] + G[2][j];
+    }
+    double norm2 = 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) norm2 += Fn[i][j] * Fn[i][j];
     FloatModel model;
-    if (!(norm > 0) || !std::isfinite(norm)) {  // no float verdict: every point goes to doubles
+    if (!(norm2 > 0) || !std::isfinite(norm2)) {  // no float verdict: every point goes to doubles
         for (int k = 0; k < 9; k++) model.f[k] = 0;
         model.g0 = model.r0 = model.r1 = model.p = std::numeric_limits<float>::quiet_NaN();
         return model;
     }
-    Fn /= norm;
-    const Eigen::Matrix3d Fp = F / norm;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) model.f[3 * i + j] = (float)Fn(i, j);
+    const double unit = 1 / std::sqrt(norm2);
+    double A[3][3], B[3][3];  // |F~| and |F| in those units
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            const double fn = Fn[i][j] * unit;
+            model.f[3 * i + j] = (float)fn;
+            A[i][j] = std::abs(fn);
+            B[i][j] = std::abs(F(i, j) * unit);
+        }
+    }
 
     // Rounding error bounds (Higham's gamma_k = k u / (1 - k u), u = 2^-24) from the largest
     // coordinates. Each term of a, b, c, d, e goes through at most six roundings (the coefficient,
     // the coordinate, a product, sums), each term of r through six more.
-    const double u = std::ldexp(1.0, -24);
-    const auto gamma = [u](int k) { return k * u / (1 - k * u); };
-    const double* X = maxFloat_;  // |x1|, |y1|, |x2|, |y2|
-    const Eigen::Matrix3d A = Fn.cwiseAbs();
-    const double la = A(0, 0) * X[0] + A(0, 1) * X[1] + A(0, 2);  // sums of |terms| of a, b, c
-    const double lb = A(1, 0) * X[0] + A(1, 1) * X[1] + A(1, 2);
-    const double lc = A(2, 0) * X[0] + A(2, 1) * X[1] + A(2, 2);
-    const double ld = A(0, 0) * X[2] + A(1, 0) * X[3] + A(2, 0);  // and of d, e
-    const double le = A(0, 1) * X[2] + A(1, 1) * X[3] + A(2, 1);
-    const double g6 = gamma(6);
+    const double u = 5.9604644775390625e-8;  // 2^-24
+    const double g6 = 6 * u / (1 - 6 * u), g11 = 11 * u / (1 - 11 * u);
+    const double* X = maxFloat_;                                  // |x1|, |y1|, |x2|, |y2|
+    const double la = A[0][0] * X[0] + A[0][1] * X[1] + A[0][2];  // sums of |terms| of a, b, c
+    const double lb = A[1][0] * X[0] + A[1][1] * X[1] + A[1][2];
+    const double lc = A[2][0] * X[0] + A[2][1] * X[1] + A[2][2];
+    const double ld = A[0][0] * X[2] + A[1][0] * X[3] + A[2][0];  // and of d, e
+    const double le = A[0][1] * X[2] + A[1][1] * X[3] + A[2][1];
     const double ea = g6 * la, eb = g6 * lb, ec = g6 * lc, ed = g6 * ld, ee = g6 * le;
     const double wr = X[2] * (la + ea) + X[3] * (lb + eb) + (lc + ec);
     const double er = X[2] * ea + X[3] * eb + ec + g6 * wr;  // |r computed - r|
@@ -113,12 +127,11 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
     // The margin in doubles from pixel coordinates is itself off the exact one by a bound of the
     // same form with u = 2^-53 and the pixel coordinates; 1e-13 is far above it.
     const double* P = maxPixel_;
-    const Eigen::Matrix3d B = Fp.cwiseAbs();
-    const double pa = B(0, 0) * P[0] + B(0, 1) * P[1] + B(0, 2);
-    const double pb = B(1, 0) * P[0] + B(1, 1) * P[1] + B(1, 2);
-    const double pc = B(2, 0) * P[0] + B(2, 1) * P[1] + B(2, 2);
-    const double pd = B(0, 0) * P[2] + B(1, 0) * P[3] + B(2, 0);
-    const double pe = B(0, 1) * P[2] + B(1, 1) * P[3] + B(2, 1);
+    const double pa = B[0][0] * P[0] + B[0][1] * P[1] + B[0][2];
+    const double pb = B[1][0] * P[0] + B[1][1] * P[1] + B[1][2];
+    const double pc = B[2][0] * P[0] + B[2][1] * P[1] + B[2][2];
+    const double pd = B[0][0] * P[2] + B[1][0] * P[3] + B[2][0];
+    const double pe = B[0][1] * P[2] + B[1][1] * P[3] + B[2][1];
     const double pixelG = pa * pa + pb * pb + pd * pd + pe * pe;
     const double pixelR = P[2] * pa + P[3] * pb + pc;
     const double inDoubles = 1e-13;
@@ -126,11 +139,11 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
     // roundings relative to itself and t's, gamma_3 r^2 for the square and the difference (taken as
     // gamma_11 too). Every constant is doubled, which covers the roundings of the bound's own
     // evaluation in floats.
-    model.g0 = (float)(2 * (eg + inDoubles * pixelG / (scale_ * scale_)));
+    model.g0 = (float)(2 * (eg + inDoubles * pixelG * a * a));
     // (A floor keeps the bound from vanishing in float underflow: margins that small go to doubles.)
     model.r0 = (float)std::max(2 * (er * er + inDoubles * pixelR * pixelR), 1e-30);
     model.r1 = (float)(2 * 2 * er);
-    model.p = (float)(2 * gamma(11));
+    model.p = (float)(2 * g11);
     return model;
 }
 
