@@ -147,8 +147,12 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
     return model;
 }
 
-bool SupportScorer::consistent(const double* f, int i) const {
-    bool all = sampsonMargin(f, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_) >= 0;
+bool SupportScorer::centreConsistent(const double* f, int i) const {
+    return sampsonMargin(f, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_) >= 0;
+}
+
+bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
+    bool all = true;  // all three tested, without a branch per point
     for (int k = 1; k < 4; k++)
         all &= sampsonMargin(f, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i]) >= 0;
     return all;
@@ -175,7 +179,7 @@ int SupportScorer::verdicts(const Eigen::Matrix3d& F, const FloatModel& model, i
         if (unsure) {  // within the float bound of the threshold (or NaN): doubles decide
             for (int j = 0; j < count; j++) {
                 if (!(lo[j] > 0) && !(hi[j] < 0)) {
-                    ok[j] = consistent(f, start + j);
+                    ok[j] = centreConsistent(f, start + j) & extraPointsConsistent(f, start + j);
                     m += ok[j];
                 }
             }
@@ -195,11 +199,8 @@ int SupportScorer::verdicts(const Eigen::Matrix3d& F, const FloatModel& model, i
     // not accept is tested again in doubles.
     for (int t = 0; t < m; t++) {
         const int i = passed[t];
-        bool all =
-            lo[i - start] > 0 || sampsonMargin(f, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_) >= 0;
-        for (int k = 1; k < 4; k++)
-            all &= sampsonMargin(f, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i]) >= 0;
-        ok[i - start] = (unsigned char)all;
+        const bool centre = lo[i - start] > 0 || centreConsistent(f, i);
+        ok[i - start] = (unsigned char)(centre & extraPointsConsistent(f, i));
     }
     return m;
 }

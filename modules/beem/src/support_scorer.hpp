@@ -49,8 +49,10 @@ private:
                  unsigned char* ok) const;
     /** F for the single-precision pass: in the frame of the float arrays, with its error bound. */
     FloatModel floatModel(const Eigen::Matrix3d& F) const;
-    /** The double-precision verdict on all four points of correspondence i. */
-    bool consistent(const double* f, int i) const;
+    /** The double-precision verdicts on the centre of correspondence i and on its three other
+        points, F given by its coefficients row by row. */
+    bool centreConsistent(const double* f, int i) const;
+    bool extraPointsConsistent(const double* f, int i) const;
 
     static const int kBlock = 64;
     int n_;
