@@ -158,11 +158,9 @@ bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
     return all;
 }
 
-int SupportScorer::verdicts(const Eigen::Matrix3d& F, const FloatModel& model, int start, int count,
-                            bool dense, unsigned char* ok) const {
+int SupportScorer::verdicts(const double* f, const FloatModel& model, int start, int count, bool dense,
+                            unsigned char* ok) const {
     float lo[kBlock], hi[kBlock];
-    double f[9];
-    rowMajorCoefficients(F, f);
     if (dense) {
         // Many centres pass: all four points of the whole block in one vectorised pass.
         const float* x1[4] = {&fx1_[0][start], &fx1_[1][start], &fx1_[2][start], &fx1_[3][start]};
@@ -213,6 +211,8 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
     if (members) members->resize(n_);
     int* out = members ? members->data() : nullptr;
     const FloatModel model = floatModel(F);
+    double f[9];  // F row by row, for the tests in doubles
+    rowMajorCoefficients(F, f);
     int count = 0;
     unsigned char ok[kBlock];
     bool dense = false;
@@ -222,7 +222,7 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
         // once from a third on, where the single-precision pass over all of them costs less than
         // the double-precision test of three points for each centre that passed (measured: 6%
         // faster at N = 10000 than from a half on, 2.5% at N = 300).
-        dense = 3 * verdicts(F, model, start, size, dense, ok) >= size;
+        dense = 3 * verdicts(f, model, start, size, dense, ok) >= size;
         if (out) {
             for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
                 out[count] = start + j;
@@ -249,11 +249,13 @@ bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, dou
     // The test decides after tens of correspondences: blocks this small waste few tests.
     const int block = 16;
     const FloatModel model = floatModel(F);
+    double f[9];  // F row by row, for the tests in doubles
+    rowMajorCoefficients(F, f);
     unsigned char ok[block];
     bool dense = false;
     for (int start = 0; start < n_; start += block) {
         const int size = std::min(block, n_ - start);
-        dense = 3 * verdicts(F, model, start, size, dense, ok) >= size;
+        dense = 3 * verdicts(f, model, start, size, dense, ok) >= size;
         for (int j = 0; j < size; j++) {
             evidence += ok[j] ? consistentWeight : inconsistentWeight;
             if (evidence >= logA) return false;
