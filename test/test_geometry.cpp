@@ -294,6 +294,16 @@ TEST(BEEM_Sampson, sift_consistency_needs_all_four_points) {
     EXPECT_TRUE(isSiftConsistent(F, k1, KeyPoint(Point2f(30, 5), 4.f, 32.f), 1.5, 2.625));
 }
 
+// The correspondences isSiftConsistent accepts, one by one in doubles: the reference for the
+// scorer behind SiftSupport.
+std::vector<int> siftConsistentIndices(const Matx33d& F, const std::vector<KeyPoint>& k1,
+                                       const std::vector<KeyPoint>& k2, double threshold) {
+    std::vector<int> indices;
+    for (size_t j = 0; j < k1.size(); j++)
+        if (isSiftConsistent(F, k1[j], k2[j], threshold, 2.625)) indices.push_back((int)j);
+    return indices;
+}
+
 TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
     // The scorer tests blocks of correspondences in vectorised passes, all four points at once
     // where most centres pass and the centres first elsewhere (and, on CPUs with AVX2, in a copy
@@ -379,10 +389,9 @@ TEST(BEEM_SiftSupport, decides_near_ties_in_double_precision) {
             for (int side = 0; side < 2; side++) {
                 const double threshold = tie * (side ? 1 + 3e-7 : 1 - 3e-7);
                 const SiftSupport support(c.keypoints1, c.keypoints2, threshold, 2.625);
-                std::vector<int> expected, members;
-                for (size_t j = 0; j < c.ratios.size(); j++)
-                    if (isSiftConsistent(F, c.keypoints1[j], c.keypoints2[j], threshold, 2.625))
-                        expected.push_back((int)j);
+                const std::vector<int> expected =
+                    siftConsistentIndices(F, c.keypoints1, c.keypoints2, threshold);
+                std::vector<int> members;
                 support.members(F, members);
                 ASSERT_EQ(expected, members)
                     << "correspondence " << i << ", point " << k << ", side " << side;
@@ -427,9 +436,8 @@ TEST(BEEM_SiftSupport, decides_near_ties_at_any_coordinate_scale) {
                 sampsonDistance(F, k1[i].pt, k2[i].pt) * (rng.uniform(0, 2) ? 1 + 1e-7 : 1 - 1e-7);
             if (!(threshold > 0) || !std::isfinite(threshold)) continue;
             const SiftSupport support(k1, k2, threshold, 2.625);
-            std::vector<int> expected, members;
-            for (int j = 0; j < n; j++)
-                if (isSiftConsistent(F, k1[j], k2[j], threshold, 2.625)) expected.push_back(j);
+            const std::vector<int> expected = siftConsistentIndices(F, k1, k2, threshold);
+            std::vector<int> members;
             support.members(F, members);
             ASSERT_EQ(expected, members)
                 << "trial " << trial << ", image scale " << scale << ", threshold " << threshold;
