@@ -202,6 +202,37 @@ TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
     EXPECT_GE(screened, full - 2) << "labelled inliers found with and without screening";
 }
 
+TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
+    // Most exploitation runs of Algorithm 1 climb back to S_best; stopping them there removes most
+    // exploitation samples and changes nothing that the search returns.
+    int once = 0, again = 0, samplesOnce = 0, samplesAgain = 0;
+    for (int s = 0; s < 8; s++) {
+        const TwoViewCase c =
+            usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.3, 0.7, 300, 60 + s));
+        BEEMParams on, off;
+        off.exploitSetsOnce = false;
+        on.randomSeed = off.randomSeed = s;
+        BEEMReport ron, roff;
+        Mat mon, moff;
+        Mat Fon = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mon, on, ron);
+        Mat Foff = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, moff, off, roff);
+        ASSERT_FALSE(Fon.empty());
+        ASSERT_FALSE(Foff.empty());
+        MethodRun a, b;
+        a.F = Fon;
+        a.mask = mon;
+        b.F = Foff;
+        b.mask = moff;
+        once += scoreRun(c, a).inliersFound;
+        again += scoreRun(c, b).inliersFound;
+        samplesOnce += ron.iterations - ron.globalExplorations - ron.localExplorations;
+        samplesAgain += roff.iterations - roff.globalExplorations - roff.localExplorations;
+        EXPECT_TRUE(isSuccess(c, mon)) << "seed " << s;
+    }
+    EXPECT_LT(2 * samplesOnce, samplesAgain) << "exploitation samples with and without the rule";
+    EXPECT_GE(once, again - 2) << "labelled inliers found with and without the rule";
+}
+
 TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
     // At N = 100 and 10% inliers the best support has 5 to 9 members, too few and too clustered for
     // an eight-point fit on their centres: a returned model must still keep most of them (a refit

@@ -51,7 +51,8 @@ Model BEEMSearch::run(BEEMReport& report) {
     for (int i = 0; i < n; i++) everyone[i] = i;
     all_.reset(everyone, pin_);
 
-    Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement);
+    Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement,
+                              params_.exploitSetsOnce);
     BEEMTermination termination(n);
     Model best, candidate;
     std::vector<int> sample, members, drawn;

@@ -20,7 +20,8 @@ BEEMParams::BEEMParams()
       minPriorInlierRate(0.05),
       adaptPrior(true),
       refineIterations(5),
-      screenLocalHypotheses(true) {}
+      screenLocalHypotheses(true),
+      exploitSetsOnce(true) {}
 
 BEEMReport::BEEMReport()
     : iterations(0),

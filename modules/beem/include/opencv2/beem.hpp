@@ -85,6 +85,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         1/1000, and most of the |C| - |S_best| samples of the final phase are decided after a few
         correspondences instead of |C|. Default true. */
     CV_PROP_RW bool screenLocalHypotheses;
+    /** Run the exploitation state at most once on each support set. A run that reaches a set an
+        earlier run already exploited to its end (I_LO inner samples without improvement) stops
+        there: that set is no larger than S_best, and going on would repeat the same random search
+        from it. Most exploitation runs of the paper's rule end on S_best itself (measured at
+        |C| = 183 and 49% inliers: 63% of the inner samples were drawn from a set already
+        exploited), so this removes most of the exploitation work and none of what it finds.
+        Default true. */
+    CV_PROP_RW bool exploitSetsOnce;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
     Ptr<beem::RatioPrior> ratioPrior;
