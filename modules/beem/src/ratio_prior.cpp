@@ -58,6 +58,15 @@ std::vector<float> kdeTable(const std::vector<float>& sorted) {
     return table;
 }
 
+// The stretches of the inlier density that the fit tries: 61 steps evenly spaced in log over
+// [1/2, 2].
+std::vector<double> stretchScales() {
+    std::vector<double> scales(61);
+    for (int k = 0; k <= 60; k++)
+        scales[k] = std::exp(std::log(0.5) + k * (std::log(2.0) - std::log(0.5)) / 60);
+    return scales;
+}
+
 double empiricalCdf(const std::vector<float>& sorted, double r) {
     return (double)(std::upper_bound(sorted.begin(), sorted.end(), (float)r) - sorted.begin()) /
            sorted.size();
@@ -187,6 +196,9 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
         outlier[j] = outlierCdf(rho[j]) / outT;
     }
 
+    // b does not depend on the scale; a is rewritten by every fit (up to 62 of them per call).
+    std::vector<double> a(cdfPoints), b(cdfPoints);
+    for (int j = 0; j < cdfPoints; j++) b[j] = observed[j] - outlier[j];
     auto fit = [&](double scale) {
         InlierRateFit f;
         f.scale = scale;
@@ -196,11 +208,9 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
             f.residual = HUGE_VAL;
             return f;
         }
-        std::vector<double> a(cdfPoints), b(cdfPoints);
         double ab = 0, aa = 0;
         for (int j = 0; j < cdfPoints; j++) {
             a[j] = inlierCdf(rho[j], scale) / inT - outlier[j];
-            b[j] = observed[j] - outlier[j];
             ab += a[j] * b[j];
             aa += a[j] * a[j];
         }
@@ -219,8 +229,8 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
         // (RMS about 0.3 / sqrt(n) on data drawn from the learned mixture) and the stretch removes
         // a good part of that misfit.
         InlierRateFit stretched = best;
-        for (int k = 0; k <= 60; k++) {
-            const double scale = std::exp(std::log(0.5) + k * (std::log(2.0) - std::log(0.5)) / 60);
+        static const std::vector<double> scales = stretchScales();
+        for (double scale : scales) {
             InlierRateFit f = fit(scale);
             if (f.residual < stretched.residual) stretched = f;
         }
