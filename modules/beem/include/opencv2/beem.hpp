@@ -76,7 +76,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the inlier
         ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
     CV_PROP_RW bool adaptPrior;
-    /** Iterations minimising the Sampson error of the final rank-2 refit. Default 5. */
+    /** Most iterations minimising the Sampson error of the final rank-2 refit; they stop earlier
+        once one lowers that error by less than a relative 1e-6. Default 5. */
     CV_PROP_RW int refineIterations;
     /** Once P_q = 1, screen each local-exploration hypothesis with a sequential probability ratio
         test (Wald; the SPRT of Chum and Matas) of its support rate against the bar of exploitation
