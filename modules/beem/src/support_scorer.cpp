@@ -203,7 +203,7 @@ int SupportScorer::verdicts(const double* f, const FloatModel& model, int start,
     return m;
 }
 
-int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar) const {
+int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar, int expected) const {
     if (!F.allFinite()) {  // no correspondence is consistent with a model that is not finite
         if (members) members->clear();
         return 0;
@@ -215,7 +215,9 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
     rowMajorCoefficients(F, f);
     int count = 0;
     unsigned char ok[kBlock];
-    bool dense = false;
+    // Later blocks follow the one before; the first follows the caller's guess (or the bar: a
+    // support that matters exceeds it).
+    bool dense = 3 * std::max(bar, expected) >= n_;
     for (int start = 0; start < n_; start += kBlock) {
         const int size = std::min(kBlock, n_ - start);
         // The centres that passed in a block choose how the next one is tested: all four points at

@@ -28,8 +28,10 @@ public:
     int size() const { return n_; }
     /** Support of F; members written to @p members, in increasing order, when not null. With
         @p bar >= 0 the count stops, and -1 is returned with no members, as soon as the support
-        cannot exceed @p bar any more (the caller only wants supports above it). */
-    int score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar = -1) const;
+        cannot exceed @p bar any more (the caller only wants supports above it). @p expected, a
+        guess of the support, only chooses how the first block is tested (the verdicts are the
+        same either way). */
+    int score(const Eigen::Matrix3d& F, std::vector<int>* members, int bar = -1, int expected = -1) const;
 
     /** A sequential probability ratio test (Wald; Chum and Matas' R-RANSAC with SPRT) of whether F
         can match a support rate @p epsilon: correspondences are tested in index order (which the
