@@ -43,7 +43,9 @@ if(BEEM_BUILD_TESTS)
   enable_testing()
   file(GLOB BEEM_TEST_SOURCES CONFIGURE_DEPENDS test/*.cpp)
   add_executable(opencv_test_beem ${BEEM_TEST_SOURCES})
-  target_link_libraries(opencv_test_beem PRIVATE opencv_beem beem_opencv_ts)
+  # Eigen for the tests that include the solver's header-only internals (as OpenCV's own tests
+  # include their module's src/ headers); in an OpenCV tree every target already has it.
+  target_link_libraries(opencv_test_beem PRIVATE opencv_beem beem_opencv_ts Eigen3::Eigen)
   target_compile_options(opencv_test_beem PRIVATE ${BEEM_WARNING_FLAGS})
 
   file(GLOB BEEM_PERF_SOURCES CONFIGURE_DEPENDS perf/*.cpp)

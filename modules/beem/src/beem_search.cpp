@@ -64,34 +64,99 @@ Model BEEMSearch::run(BEEMReport& report) {
     const double logFailure = std::log(1.0 - params_.confidence);
     const double badFraction = sprtBadFraction(n);
 
-    while (report.iterations < params_.maxIterations) {
-        // Model quality estimation chose the state: local exploration with probability P_q.
-        const bool local = best.support.size() >= 2 && rng.uniform(0.0, 1.0) < quality;
-        sample.clear();
-        int extra = -1;
-        if (!local) {
-            all_.draw(rng, 2, sample);
-            report.globalExplorations++;
-        } else {
-            if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
-                report.stopReason = BEEMReport::STOP_CONVERGED;
-                break;
-            }
-            const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
-            best_.draw(rng, k, sample);
-            if (quality < 1.0) {
-                drawn.clear();
-                outside_.draw(rng, 1, drawn);
-                extra = drawn[0];
-            } else {
-                extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
-            }
-            report.localExplorations++;
-        }
-        report.iterations++;
-
+    // Once P_q = 1, the samples of the final phase are drawn one iteration ahead, in pairs, so that
+    // their two eight-point fits share one null-space solve (fundamental8ptPair). The second is
+    // drawn with the random numbers its own iteration would use if the first changed nothing, and
+    // is used only then: after an exploitation (which draws from the generator) or a new S_best it
+    // is dropped and drawn again. So the search is the same, sample for sample, as one drawn
+    // iteration by iteration.
+    struct Ahead {
+        bool valid = false;
+        std::vector<int> sample;
+        int extra = -1, count = 0, exploitations = 0;
+        size_t bestSize = 0, nextOutside = 0;
+        uint64 rngState = 0;
         Eigen::Matrix3d F[3];
-        const int count = modelFromSample(corr_, sample, extra, buffer, F);
+    } ahead;
+    std::vector<PointPair> aheadBuffer;
+
+    while (report.iterations < params_.maxIterations) {
+        Eigen::Matrix3d F[3];
+        int count = 0;
+        bool local;
+        if (ahead.valid && quality >= 1.0 && ahead.exploitations == report.exploitations &&
+            ahead.bestSize == best.support.size()) {
+            // This iteration's draws, made with the last one's.
+            local = true;
+            sample.swap(ahead.sample);
+            rng.state = ahead.rngState;
+            nextOutside_ = ahead.nextOutside;
+            for (int m = 0; m < 3; m++) F[m] = ahead.F[m];
+            count = ahead.count;
+            ahead.valid = false;
+            report.localExplorations++;
+            report.iterations++;
+        } else {
+            ahead.valid = false;
+            // Model quality estimation chose the state: local exploration with probability P_q.
+            local = best.support.size() >= 2 && rng.uniform(0.0, 1.0) < quality;
+            sample.clear();
+            int extra = -1;
+            if (!local) {
+                all_.draw(rng, 2, sample);
+                report.globalExplorations++;
+            } else {
+                if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
+                    report.stopReason = BEEMReport::STOP_CONVERGED;
+                    break;
+                }
+                const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
+                best_.draw(rng, k, sample);
+                if (quality < 1.0) {
+                    drawn.clear();
+                    outside_.draw(rng, 1, drawn);
+                    extra = drawn[0];
+                } else {
+                    extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
+                }
+                report.localExplorations++;
+            }
+            report.iterations++;
+
+            if (local && quality >= 1.0 && params_.screenLocalHypotheses &&
+                report.iterations < params_.maxIterations) {
+                // The next iteration's draws: its choice of state (local, as P_q = 1), its sample
+                // from S_best and the next correspondence outside it.
+                const uint64 state = rng.state;
+                const size_t next = nextOutside_;
+                (void)rng.uniform(0.0, 1.0);
+                const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
+                ahead.sample.clear();
+                best_.draw(rng, k, ahead.sample);
+                ahead.extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
+                ahead.rngState = rng.state;
+                ahead.nextOutside = nextOutside_;
+                ahead.exploitations = report.exploitations;
+                ahead.bestSize = best.support.size();
+                rng.state = state;
+                nextOutside_ = next;
+                const std::vector<int>* samples[2] = {&sample, &ahead.sample};
+                const int extras[2] = {extra, ahead.extra};
+                std::vector<PointPair>* buffers[2] = {&buffer, &aheadBuffer};
+                Eigen::Matrix3d fits[2][3];
+                int counts[2];
+                modelFromSamplePair(corr_, samples, extras, buffers, fits, counts);
+                for (int m = 0; m < 3; m++) {
+                    F[m] = fits[0][m];
+                    ahead.F[m] = fits[1][m];
+                }
+                count = counts[0];
+                ahead.count = counts[1];
+                ahead.valid = true;
+            } else {
+                count = modelFromSample(corr_, sample, extra, buffer, F);
+            }
+        }
         // Each state sends a hypothesis to exploitation only when its support is the largest found
         // in that state (Algorithm 1). Once S_best is trusted (P_q = 1), a local hypothesis whose
         // support rate is clearly below that bar is recognised after a few correspondences by a

@@ -7,11 +7,10 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-int fundamentalFromNormalMatrix(const Matrix9d& M, const Normalization& t1, const Normalization& t2,
-                                bool enforceRank2, Eigen::Matrix3d& F) {
-    // A unique solution needs a one-dimensional null space of the normal matrix.
-    Vector9d f;
-    if (!nullSpace(M, 1, &f)) return 0;
+namespace {
+// The null vector f of the normalized problem as F in pixels: rank 2 if asked, unit norm.
+int fromNullVector(const Vector9d& f, const Normalization& t1, const Normalization& t2, bool enforceRank2,
+                   Eigen::Matrix3d& F) {
     Eigen::Matrix3d Fn;
     Fn << f(0), f(1), f(2), f(3), f(4), f(5), f(6), f(7), f(8);
     if (enforceRank2) Fn = closestRank2(Fn);
@@ -21,6 +20,15 @@ int fundamentalFromNormalMatrix(const Matrix9d& M, const Normalization& t1, cons
     F /= norm;
     return 1;
 }
+}  // namespace
+
+int fundamentalFromNormalMatrix(const Matrix9d& M, const Normalization& t1, const Normalization& t2,
+                                bool enforceRank2, Eigen::Matrix3d& F) {
+    // A unique solution needs a one-dimensional null space of the normal matrix.
+    Vector9d f;
+    if (!nullSpace(M, 1, &f)) return 0;
+    return fromNullVector(f, t1, t2, enforceRank2, F);
+}
 
 int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool enforceRank2,
                    Eigen::Matrix3d& F) {
@@ -29,6 +37,27 @@ int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool en
     if (!computeNormalizations(pairs, weights, n, t1, t2)) return 0;
     return fundamentalFromNormalMatrix(epipolarNormalMatrix(pairs, weights, n, t1, t2), t1, t2, enforceRank2,
                                        F);
+}
+
+void fundamental8ptPair(const PointPair* const pairs[2], const int n[2], bool enforceRank2,
+                        Eigen::Matrix3d F[2], int count[2]) {
+    Normalization t1[2], t2[2];
+    bool valid[2];
+    for (int l = 0; l < 2; l++)
+        valid[l] = n[l] >= 8 && computeNormalizations(pairs[l], nullptr, n[l], t1[l], t2[l]);
+    if (!valid[0] || !valid[1]) {
+        for (int l = 0; l < 2; l++)
+            count[l] = valid[l] ? fundamental8pt(pairs[l], nullptr, n[l], enforceRank2, F[l]) : 0;
+        return;
+    }
+    const Matrix9d M[2] = {epipolarNormalMatrix(pairs[0], nullptr, n[0], t1[0], t2[0]),
+                           epipolarNormalMatrix(pairs[1], nullptr, n[1], t1[1], t2[1])};
+    const Matrix9d* m[2] = {&M[0], &M[1]};
+    Vector9d f[2];
+    Vector9d* basis[2] = {&f[0], &f[1]};
+    bool ok[2];
+    nullSpaces<2>(m, 1, basis, ok);
+    for (int l = 0; l < 2; l++) count[l] = ok[l] ? fromNullVector(f[l], t1[l], t2[l], enforceRank2, F[l]) : 0;
 }
 
 }  // namespace detail
