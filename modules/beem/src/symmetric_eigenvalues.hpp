@@ -128,20 +128,26 @@ struct TridiagonalLanes {
                     least[l] = std::min(least[l], p1[l]);
                 }
             }
+            // The step of every lane first, without branches (the divisions and the root of the
+            // lanes then run side by side), and then which lanes take it.
+            double s1[L], s2[L], step[L];
+            for (int l = 0; l < L; l++) {
+                const double r = 1.0 / p1[l];
+                s1[l] = -dp1[l] * r;
+                s2[l] = (dp1[l] * dp1[l] - p1[l] * ddp1[l]) * r * r;
+                const double root = std::sqrt(std::max(0.0, 8 * (9 * s2[l] - s1[l] * s1[l])));
+                step[l] = 9 / (s1[l] + root);
+            }
             any = false;
             for (int l = 0; l < L; l++) {
                 if (!active[l]) continue;
                 active[l] = false;
                 bound[l] = x[l] * scale[l];
                 if (!(least[l] > 0)) continue;  // rounding reached the eigenvalue
-                const double r = 1.0 / p1[l];
-                const double s1 = -dp1[l] * r, s2 = (dp1[l] * dp1[l] - p1[l] * ddp1[l]) * r * r;
-                if (!(s1 > 0) || !std::isfinite(s1) || !std::isfinite(s2)) continue;
-                if (s1 <= tolerance * x[l] * s2) continue;  // lambda_0 - x <= S1 / S2 <= tolerance x
-                const double root = std::sqrt(std::max(0.0, 8 * (9 * s2 - s1 * s1)));
-                const double step = 9 / (s1 + root);
-                if (!(step > 0) || !std::isfinite(step)) continue;
-                x[l] += step;
+                if (!(s1[l] > 0) || !std::isfinite(s1[l]) || !std::isfinite(s2[l])) continue;
+                if (s1[l] <= tolerance * x[l] * s2[l]) continue;  // lambda_0 - x <= S1 / S2 <= tolerance x
+                if (!(step[l] > 0) || !std::isfinite(step[l])) continue;
+                x[l] += step[l];
                 bound[l] = x[l] * scale[l];
                 active[l] = true;
                 any = true;
