@@ -219,16 +219,22 @@ private:
         for (int l = 0; l < L; l++) norm2[l] = 0;
         for (int i = k + 1; i < 9; i++)
             for (int l = 0; l < L; l++) norm2[l] += a[i][k][l] * a[i][k][l];
+        // (Loops with the lane innermost, so that the lanes of each operation run side by side.)
+        double head[L], alpha[L];
         for (int l = 0; l < L; l++) {
-            const double head = a[k + 1][k][l];
-            const double alpha = head >= 0 ? -std::sqrt(norm2[l]) : std::sqrt(norm2[l]);
+            head[l] = a[k + 1][k][l];
+            alpha[l] = head[l] >= 0 ? -std::sqrt(norm2[l]) : std::sqrt(norm2[l]);
             d[k][l] = a[k][k][l];
-            for (int i = 0; i <= k; i++) v[i][l] = 0;
-            v[k + 1][l] = head - alpha;
-            for (int i = k + 2; i < 9; i++) v[i][l] = a[i][k][l];
-            const double vnorm2 = norm2[l] - head * head + v[k + 1][l] * v[k + 1][l];
+        }
+        for (int i = 0; i <= k; i++)
+            for (int l = 0; l < L; l++) v[i][l] = 0;
+        for (int l = 0; l < L; l++) v[k + 1][l] = head[l] - alpha[l];
+        for (int i = k + 2; i < 9; i++)
+            for (int l = 0; l < L; l++) v[i][l] = a[i][k][l];
+        for (int l = 0; l < L; l++) {
+            const double vnorm2 = norm2[l] - head[l] * head[l] + v[k + 1][l] * v[k + 1][l];
             const bool reflected = vnorm2 > 0;
-            e[k][l] = reflected ? alpha : head;
+            e[k][l] = reflected ? alpha[l] : head[l];
             beta[l] = reflected ? 2.0 / vnorm2 : 0.0;
             beta_[k][l] = beta[l];
             any |= reflected;
@@ -245,8 +251,10 @@ private:
         for (int l = 0; l < L; l++) pv[l] = 0;
         for (int i = k + 1; i < 9; i++)
             for (int l = 0; l < L; l++) pv[l] += p[i][l] * v[i][l];
+        double half[L];
+        for (int l = 0; l < L; l++) half[l] = 0.5 * beta[l] * pv[l];
         for (int i = k + 1; i < 9; i++)
-            for (int l = 0; l < L; l++) w[i][l] = p[i][l] - (0.5 * beta[l] * pv[l]) * v[i][l];
+            for (int l = 0; l < L; l++) w[i][l] = p[i][l] - half[l] * v[i][l];
         for (int i = k + 1; i < 9; i++)
             for (int j = k + 1; j < 9; j++)
                 for (int l = 0; l < L; l++) a[i][j][l] -= v[i][l] * w[j][l] + w[i][l] * v[j][l];
