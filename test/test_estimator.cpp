@@ -233,6 +233,54 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     EXPECT_GE(once, again - 2) << "labelled inliers found with and without the rule";
 }
 
+TEST(BEEM_Estimator, paired_local_fits_change_nothing) {
+    // Once P_q = 1 the search draws local samples one iteration ahead and fits them in pairs; it
+    // must make exactly the search that fits them one by one (OPENCV_BEEM_NO_PAIRED_FITS=1).
+    struct Run {
+        Mat F, mask;
+        BEEMReport report;
+    };
+    auto setSwitch = [](const char* value) {
+#ifdef _WIN32
+        _putenv_s("OPENCV_BEEM_NO_PAIRED_FITS", value);
+#else
+        setenv("OPENCV_BEEM_NO_PAIRED_FITS", value, 1);
+#endif
+    };
+    auto run = [&](const TwoViewCase& c, int seed, bool paired) {
+        setSwitch(paired ? "0" : "1");
+        BEEMParams params;
+        params.randomSeed = seed;
+        Run r;
+        r.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, r.mask, params, r.report);
+        setSwitch("0");
+        return r;
+    };
+    int localSamples = 0, exploitations = 0;
+    for (int s = 0; s < 12; s++) {
+        const SceneKind kind = s % 3 == 0   ? SCENE_DOMINANT_PLANE
+                               : s % 3 == 1 ? SCENE_SMALL_REGION
+                                            : SCENE_GENERAL;
+        const TwoViewCase c =
+            usableSubset(scene(kind, s % 2 ? 0.1 : 0.3, 0.7, s % 4 < 2 ? 300 : 1000, 80 + s));
+        const Run a = run(c, s, true), b = run(c, s, false);
+        ASSERT_EQ(a.F.empty(), b.F.empty()) << "seed " << s;
+        if (!a.F.empty()) {
+            EXPECT_EQ(0, cvtest::norm(a.F, b.F, NORM_INF)) << "seed " << s;
+            EXPECT_EQ(0, cvtest::norm(a.mask, b.mask, NORM_INF)) << "seed " << s;
+        }
+        EXPECT_EQ(a.report.iterations, b.report.iterations) << "seed " << s;
+        EXPECT_EQ(a.report.localExplorations, b.report.localExplorations) << "seed " << s;
+        EXPECT_EQ(a.report.exploitations, b.report.exploitations) << "seed " << s;
+        EXPECT_EQ(a.report.sprtRejections, b.report.sprtRejections) << "seed " << s;
+        EXPECT_EQ(a.report.bestSupport, b.report.bestSupport) << "seed " << s;
+        localSamples += a.report.localExplorations;
+        exploitations += a.report.exploitations;
+    }
+    EXPECT_GT(localSamples, 1000);  // the final phases the pairing applies to
+    EXPECT_GT(exploitations, 24);   // and exploitations that make it draw pairs again
+}
+
 TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
     // At N = 100 and 10% inliers the best support has 5 to 9 members, too few and too clustered for
     // an eight-point fit on their centres: a returned model must still keep most of them (a refit

@@ -1,6 +1,9 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "beem_search.hpp"
 
+#include <cstdlib>
+#include <cstring>
+
 #include "precomp.hpp"
 
 namespace cv {
@@ -79,6 +82,10 @@ Model BEEMSearch::run(BEEMReport& report) {
         Eigen::Matrix3d F[3];
     } ahead;
     std::vector<PointPair> aheadBuffer;
+    // A diagnostic switch, read once per search: OPENCV_BEEM_NO_PAIRED_FITS=1 fits every sample on
+    // its own, which must give the same search (a test compares the two).
+    const char* noPairs = std::getenv("OPENCV_BEEM_NO_PAIRED_FITS");
+    const bool pairFits = !(noPairs && noPairs[0] && std::strcmp(noPairs, "0") != 0);
 
     while (report.iterations < params_.maxIterations) {
         Eigen::Matrix3d F[3];
@@ -123,7 +130,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             }
             report.iterations++;
 
-            if (local && quality >= 1.0 && params_.screenLocalHypotheses &&
+            if (pairFits && local && quality >= 1.0 && params_.screenLocalHypotheses &&
                 report.iterations < params_.maxIterations) {
                 // The next iteration's draws: its choice of state (local, as P_q = 1), its sample
                 // from S_best and the next correspondence outside it.
