@@ -1,8 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "final_refinement.hpp"
 
-#include <Eigen/SVD>
-
+#include "normal_matrix.hpp"
 #include "precomp.hpp"
 
 namespace cv {
@@ -15,22 +14,23 @@ namespace {
 // the centres within the threshold are written to @p inliers.
 double sampsonCost(const std::vector<PointPair>& centres, const Eigen::Matrix3d& F, double thr2,
                    std::vector<int>& inliers) {
-    inliers.clear();
+    const int n = (int)centres.size();
+    inliers.resize(n);
+    int count = 0;
     double cost = 0;
-    for (int i = 0; i < (int)centres.size(); i++) {
+    for (int i = 0; i < n; i++) {
         const PointPair& p = centres[i];
         const double e = sampsonSquared(F, p[0], p[1], p[2], p[3]);
-        if (e <= thr2) inliers.push_back(i);
+        inliers[count] = i;  // written without a branch, kept when within the threshold
+        count += e <= thr2;
         cost += std::min(thr2, e);
     }
+    inliers.resize(count);
     return cost;
 }
 
 Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Vector3d s = svd.singularValues();
-    s(2) = 0;
-    Eigen::Matrix3d R = svd.matrixU() * s.asDiagonal() * svd.matrixV().transpose();
+    const Eigen::Matrix3d R = closestRank2(F);
     return R / R.norm();
 }
 
