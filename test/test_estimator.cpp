@@ -172,31 +172,44 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
     EXPECT_GE(successes, runs - 1);
 }
 
+// One case estimated with a search option on and off (the same seed): what each found.
+struct OnAndOff {
+    BEEMReport on, off;
+    int inliersOn = 0, inliersOff = 0;  // labelled inliers in each mask
+    bool successOn = false;
+};
+OnAndOff estimateOnAndOff(const TwoViewCase& c, BEEMParams on, BEEMParams off, int seed) {
+    on.randomSeed = off.randomSeed = seed;
+    OnAndOff r;
+    MethodRun a, b;
+    a.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, a.mask, on, r.on);
+    b.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, b.mask, off, r.off);
+    EXPECT_FALSE(a.F.empty());
+    EXPECT_FALSE(b.F.empty());
+    r.inliersOn = scoreRun(c, a).inliersFound;
+    r.inliersOff = scoreRun(c, b).inliersFound;
+    r.successOn = !a.F.empty() && isSuccess(c, a.mask);
+    return r;
+}
+
+int exploitationSamples(const BEEMReport& r) {
+    return r.iterations - r.globalExplorations - r.localExplorations;
+}
+
 TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
     // The screening changes the cost of the final phase, not what it finds.
     int screened = 0, full = 0, rejections = 0;
     for (int s = 0; s < 8; s++) {
         const TwoViewCase c =
             usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
-        BEEMParams on, off;
+        BEEMParams off;
         off.screenLocalHypotheses = false;
-        on.randomSeed = off.randomSeed = s;
-        BEEMReport ron, roff;
-        Mat mon, moff;
-        Mat Fon = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mon, on, ron);
-        Mat Foff = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, moff, off, roff);
-        ASSERT_FALSE(Fon.empty());
-        ASSERT_FALSE(Foff.empty());
-        MethodRun a, b;
-        a.F = Fon;
-        a.mask = mon;
-        b.F = Foff;
-        b.mask = moff;
-        screened += scoreRun(c, a).inliersFound;
-        full += scoreRun(c, b).inliersFound;
-        rejections += ron.sprtRejections;
-        EXPECT_EQ(0, roff.sprtRejections);
-        EXPECT_TRUE(isSuccess(c, mon)) << "seed " << s;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), off, s);
+        screened += r.inliersOn;
+        full += r.inliersOff;
+        rejections += r.on.sprtRejections;
+        EXPECT_EQ(0, r.off.sprtRejections);
+        EXPECT_TRUE(r.successOn) << "seed " << s;
     }
     EXPECT_GT(rejections, 0);
     EXPECT_GE(screened, full - 2) << "labelled inliers found with and without screening";
@@ -209,25 +222,14 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     for (int s = 0; s < 8; s++) {
         const TwoViewCase c =
             usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.3, 0.7, 300, 60 + s));
-        BEEMParams on, off;
+        BEEMParams off;
         off.exploitSetsOnce = false;
-        on.randomSeed = off.randomSeed = s;
-        BEEMReport ron, roff;
-        Mat mon, moff;
-        Mat Fon = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mon, on, ron);
-        Mat Foff = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, moff, off, roff);
-        ASSERT_FALSE(Fon.empty());
-        ASSERT_FALSE(Foff.empty());
-        MethodRun a, b;
-        a.F = Fon;
-        a.mask = mon;
-        b.F = Foff;
-        b.mask = moff;
-        once += scoreRun(c, a).inliersFound;
-        again += scoreRun(c, b).inliersFound;
-        samplesOnce += ron.iterations - ron.globalExplorations - ron.localExplorations;
-        samplesAgain += roff.iterations - roff.globalExplorations - roff.localExplorations;
-        EXPECT_TRUE(isSuccess(c, mon)) << "seed " << s;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), off, s);
+        once += r.inliersOn;
+        again += r.inliersOff;
+        samplesOnce += exploitationSamples(r.on);
+        samplesAgain += exploitationSamples(r.off);
+        EXPECT_TRUE(r.successOn) << "seed " << s;
     }
     EXPECT_LT(2 * samplesOnce, samplesAgain) << "exploitation samples with and without the rule";
     EXPECT_GE(once, again - 2) << "labelled inliers found with and without the rule";
