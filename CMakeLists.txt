@@ -22,6 +22,13 @@ set(BEEM_WARNING_FLAGS -Wall -Wextra)
 if(BEEM_WARNINGS_AS_ERRORS)
   list(APPEND BEEM_WARNING_FLAGS -Werror)
 endif()
+# No fused multiply-adds the source does not write: the solver's two-lane and one-lane null spaces
+# must round alike (and results should not depend on -mfma or -march); modules/beem/CMakeLists.txt
+# sets the same inside an OpenCV tree.
+set(BEEM_FP_FLAGS)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(BEEM_FP_FLAGS -ffp-contract=off)
+endif()
 
 set(BEEM_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/modules/beem)
 file(GLOB BEEM_SOURCES CONFIGURE_DEPENDS ${BEEM_MODULE_DIR}/src/*.cpp)
@@ -30,7 +37,7 @@ target_include_directories(opencv_beem PUBLIC ${BEEM_MODULE_DIR}/include ${OpenC
 target_link_libraries(opencv_beem PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
 # CV_EXPORTS only marks symbols visible when CVAPI_EXPORTS is defined (an OpenCV build does it).
 target_compile_definitions(opencv_beem PRIVATE CVAPI_EXPORTS)
-target_compile_options(opencv_beem PRIVATE ${BEEM_WARNING_FLAGS})
+target_compile_options(opencv_beem PRIVATE ${BEEM_WARNING_FLAGS} ${BEEM_FP_FLAGS})
 set_target_properties(opencv_beem PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
@@ -46,12 +53,12 @@ if(BEEM_BUILD_TESTS)
   # Eigen for the tests that include the solver's header-only internals (as OpenCV's own tests
   # include their module's src/ headers); in an OpenCV tree every target already has it.
   target_link_libraries(opencv_test_beem PRIVATE opencv_beem beem_opencv_ts Eigen3::Eigen)
-  target_compile_options(opencv_test_beem PRIVATE ${BEEM_WARNING_FLAGS})
+  target_compile_options(opencv_test_beem PRIVATE ${BEEM_WARNING_FLAGS} ${BEEM_FP_FLAGS})
 
   file(GLOB BEEM_PERF_SOURCES CONFIGURE_DEPENDS perf/*.cpp)
   add_executable(opencv_perf_beem ${BEEM_PERF_SOURCES})
   target_link_libraries(opencv_perf_beem PRIVATE opencv_beem beem_opencv_ts)
-  target_compile_options(opencv_perf_beem PRIVATE ${BEEM_WARNING_FLAGS})
+  target_compile_options(opencv_perf_beem PRIVATE ${BEEM_WARNING_FLAGS} ${BEEM_FP_FLAGS})
 
   add_test(NAME opencv_test_beem COMMAND opencv_test_beem)
   # The scoring loops have a copy compiled for AVX2, taken at run time where the CPU has it; this

@@ -16,9 +16,10 @@ namespace detail {
     which the tridiagonal form gives by Sturm sequences far more cheaply than a general eigensolver
     computes all of them.
     Every lane goes through exactly the operations of a reduction of its matrix alone, so lane l
-    gives the results of TridiagonalLanes<1> on matrix l bit for bit. Two lanes cost little more
-    than one: the reduction is a chain of dependent steps, whose waits the second lane fills
-    (measured: 470 ns for one matrix, 270 ns per matrix for two, in SSE2). */
+    gives the results of TridiagonalLanes<1> on matrix l bit for bit (the module is compiled with
+    -ffp-contract=off, so that no multiply-add is fused in one and not the other). Two lanes cost
+    little more than one: the reduction is a chain of dependent steps, whose waits the second lane
+    fills (measured: 470 ns for one matrix, 270 ns per matrix for two, in SSE2). */
 template <int L>
 struct TridiagonalLanes {
     double d[9][L], e[8][L];
