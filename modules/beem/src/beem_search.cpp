@@ -98,8 +98,8 @@ Model BEEMSearch::run(BEEMReport& report) {
             sample.swap(ahead.sample);
             rng.state = ahead.rngState;
             nextOutside_ = ahead.nextOutside;
-            for (int m = 0; m < 3; m++) F[m] = ahead.F[m];
             count = ahead.count;
+            for (int m = 0; m < count; m++) F[m] = ahead.F[m];
             ahead.valid = false;
             report.localExplorations++;
             report.iterations++;
@@ -130,35 +130,38 @@ Model BEEMSearch::run(BEEMReport& report) {
             }
             report.iterations++;
 
+            bool paired = false;
             if (pairFits && local && quality >= 1.0 && params_.screenLocalHypotheses &&
                 report.iterations < params_.maxIterations) {
-                // The next iteration's draws: its choice of state (local, as P_q = 1), its sample
-                // from S_best and the next correspondence outside it.
+                // The next iteration's draws: its choice of state (local at P_q = 1, unless the draw
+                // is exactly 1), its sample from S_best and the next correspondence outside it.
                 const uint64 state = rng.state;
                 const size_t next = nextOutside_;
-                (void)rng.uniform(0.0, 1.0);
-                const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
-                ahead.sample.clear();
-                best_.draw(rng, k, ahead.sample);
-                ahead.extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
-                ahead.rngState = rng.state;
-                ahead.nextOutside = nextOutside_;
-                ahead.exploitations = report.exploitations;
-                ahead.bestSize = best.support.size();
+                if (rng.uniform(0.0, 1.0) < quality) {
+                    const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
+                    ahead.sample.clear();
+                    best_.draw(rng, k, ahead.sample);
+                    ahead.extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
+                    ahead.rngState = rng.state;
+                    ahead.nextOutside = nextOutside_;
+                    ahead.exploitations = report.exploitations;
+                    ahead.bestSize = best.support.size();
+                    paired = true;
+                }
                 rng.state = state;
                 nextOutside_ = next;
+            }
+            if (paired) {
                 const std::vector<int>* samples[2] = {&sample, &ahead.sample};
                 const int extras[2] = {extra, ahead.extra};
                 std::vector<PointPair>* buffers[2] = {&buffer, &aheadBuffer};
                 Eigen::Matrix3d fits[2][3];
                 int counts[2];
                 modelFromSamplePair(corr_, samples, extras, buffers, fits, counts);
-                for (int m = 0; m < 3; m++) {
-                    F[m] = fits[0][m];
-                    ahead.F[m] = fits[1][m];
-                }
                 count = counts[0];
                 ahead.count = counts[1];
+                for (int m = 0; m < count; m++) F[m] = fits[0][m];
+                for (int m = 0; m < ahead.count; m++) ahead.F[m] = fits[1][m];
                 ahead.valid = true;
             } else {
                 count = modelFromSample(corr_, sample, extra, buffer, F);

@@ -56,7 +56,8 @@ void modelFromSamplePair(const std::vector<SiftCorrespondence>& corr, const std:
         n[l] = (int)buffer[l]->size();
     }
     fundamental8ptPair(pairs, n, true, solved, count);
-    for (int l = 0; l < 2; l++) F[l][0] = solved[l];
+    for (int l = 0; l < 2; l++)
+        if (count[l] > 0) F[l][0] = solved[l];
 }
 
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
