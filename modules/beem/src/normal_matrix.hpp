@@ -135,6 +135,7 @@ inline void nullSpaces(const Matrix9d* const M[L], int dimension, Vector9d* cons
     }
     T.countBelow(sigma, near);
     for (int l = 0; l < L; l++) ok[l] = ok[l] && !(near[l] > dimension);
+    if (L == 1 && !ok[0]) return;  // a single degenerate matrix needs nothing more
     T.smallestLowerBound(1e-3, scale, sigma);
     for (int l = 0; l < L; l++) sigma[l] -= 1e-15 * scale[l];
     const typename TridiagonalLanes<L>::Shifted shifted = T.factorShifted(sigma, 1e-300);
