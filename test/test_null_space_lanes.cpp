@@ -13,8 +13,9 @@ using cv::beem::detail::Vector9d;
 
 // Normal matrices of the kinds the estimator forms: random rows (well conditioned), rows with a
 // smaller eighth direction (noisy near-degenerate samples), exactly eight rows (rank 8), fewer
-// (a two-dimensional null space or more) and a matrix with a zero column below the diagonal (a
-// reflection step with nothing to reflect).
+// (a two-dimensional null space or more), and matrices whose first columns are zero below the
+// diagonal (reflection steps with nothing to reflect, in one lane while the other reflects).
+const int kKinds = 6;
 Matrix9d normalMatrix(RNG& rng, int kind) {
     const int rows = kind == 2 ? 8 : kind == 3 ? 7 : 17;
     Eigen::MatrixXd A(rows, 9);
@@ -22,10 +23,13 @@ Matrix9d normalMatrix(RNG& rng, int kind) {
         for (int c = 0; c < 9; c++) A(r, c) = rng.gaussian(1.0);
     if (kind == 1) A.col(8) = A.col(0) + 1e-4 * A.col(8);
     Matrix9d M = A.transpose() * A;
-    if (kind == 4) {
-        M.row(1).setZero();
-        M.col(1).setZero();
-        M(1, 1) = 2.5;
+    if (kind >= 4) {
+        const int zeroed = kind == 4 ? 1 : 3;  // columns 0, or 0 to 2, with a -0 on a diagonal
+        for (int k = 0; k < zeroed; k++) {
+            M.row(k).setZero();
+            M.col(k).setZero();
+            M(k, k) = k == 1 ? -0.0 : 2.5 + k;
+        }
     }
     return M;
 }
@@ -34,7 +38,7 @@ TEST(BEEM_Solvers, two_null_spaces_at_once_give_each_its_own_result_bit_for_bit)
     RNG rng(7);
     int compared = 0, solved = 0, rejected = 0;
     for (int t = 0; t < 400; t++) {
-        const Matrix9d M[2] = {normalMatrix(rng, t % 5), normalMatrix(rng, (t / 5) % 5)};
+        const Matrix9d M[2] = {normalMatrix(rng, t % kKinds), normalMatrix(rng, (t / kKinds) % kKinds)};
         for (int dimension = 1; dimension <= 2; dimension++) {
             Vector9d one[2][2], two[2][2];
             bool okOne[2];
