@@ -242,20 +242,28 @@ TEST(BEEM_Estimator, paired_local_fits_change_nothing) {
         Mat F, mask;
         BEEMReport report;
     };
-    auto setSwitch = [](const char* value) {
+    struct Switch {  // sets the variable, and gives the user's value back at the end
+        std::string saved;
+        Switch() {
+            const char* previous = std::getenv("OPENCV_BEEM_NO_PAIRED_FITS");
+            saved = previous ? previous : "";  // an empty value, as "0", means paired fits
+        }
+        ~Switch() { set(saved.c_str()); }
+        static void set(const char* value) {
 #ifdef _WIN32
-        _putenv_s("OPENCV_BEEM_NO_PAIRED_FITS", value);
+            _putenv_s("OPENCV_BEEM_NO_PAIRED_FITS", value);
 #else
-        setenv("OPENCV_BEEM_NO_PAIRED_FITS", value, 1);
+            setenv("OPENCV_BEEM_NO_PAIRED_FITS", value, 1);
 #endif
-    };
+        }
+    } guard;
+    auto setSwitch = [](const char* value) { Switch::set(value); };
     auto run = [&](const TwoViewCase& c, int seed, bool paired) {
         setSwitch(paired ? "0" : "1");
         BEEMParams params;
         params.randomSeed = seed;
         Run r;
         r.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, r.mask, params, r.report);
-        setSwitch("0");
         return r;
     };
     int localSamples = 0, exploitations = 0;
