@@ -86,13 +86,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         1/1000, and most of the |C| - |S_best| samples of the final phase are decided after a few
         correspondences instead of |C|. Default true. */
     CV_PROP_RW bool screenLocalHypotheses;
-    /** Run the exploitation state at most once on each support set. A run that reaches a set an
-        earlier run already exploited to its end (I_LO inner samples without improvement) stops
-        there: that set is no larger than S_best, and going on would repeat the same random search
-        from it. Most exploitation runs of the paper's rule end on S_best itself (measured at
-        |C| = 183 and 49% inliers: 63% of the inner samples were drawn from a set already
-        exploited), so this removes most of the exploitation work and none of what it finds.
-        Default true. */
+    /** Run the exploitation state at most once on each support set. A run that reaches a set on
+        which an earlier run of the search ended (I_LO inner samples in a row without improvement)
+        stops there; that set is no larger than S_best. This counts I_LO per support set and search
+        instead of per run, a change to Algorithm 1: there, each return to the set draws I_LO more
+        inner samples from it. Most exploitation runs of the paper's rule climb back to S_best
+        itself (measured at |C| = 183 and 49% inliers: 63% of the inner samples were drawn from a
+        set already exploited), so this removes most of the exploitation work; on the accuracy
+        tests and on the chessboard rig (260 runs) it found the same inliers. Default true. */
     CV_PROP_RW bool exploitSetsOnce;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
