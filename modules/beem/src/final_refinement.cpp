@@ -90,7 +90,7 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         const double nextCost = sampsonCost(centres, fitted, thr2, next);
         if (!(nextCost < cost)) break;
         // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8,
-        // then 1e-11); once a step gains less than 1e-6 of the cost, the next ones change nothing.
+        // then 1e-11); once a step gains less than 1e-6 of the cost, the next ones gain less still.
         const bool converged = cost - nextCost < 1e-6 * cost;
         F = fitted;
         cost = nextCost;

@@ -196,7 +196,7 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
         outlier[j] = outlierCdf(rho[j]) / outT;
     }
 
-    // b does not depend on the scale; a is rewritten by every fit (up to 62 of them per call).
+    // b does not depend on the scale; a is rewritten by every fit (up to 23 of them per call).
     std::vector<double> a(cdfPoints), b(cdfPoints);
     for (int j = 0; j < cdfPoints; j++) b[j] = observed[j] - outlier[j];
     auto fit = [&](double scale) {
