@@ -92,8 +92,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         instead of per run, a change to Algorithm 1: there, each return to the set draws I_LO more
         inner samples from it. Most exploitation runs of the paper's rule climb back to S_best
         itself (measured at |C| = 183 and 49% inliers: 63% of the inner samples were drawn from a
-        set already exploited), so this removes most of the exploitation work; on the accuracy
-        tests and on the chessboard rig (260 runs) it found the same inliers. Default true. */
+        set already exploited), so this removes most of the exploitation work. Measured with and
+        without: the same success on the accuracy tests, and on the chessboard rig 260 of 260 runs
+        with 147.3 against 147.4 inliers on average. Default true. */
     CV_PROP_RW bool exploitSetsOnce;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
