@@ -47,6 +47,18 @@ void BEEMSearch::bestUpdated(const Model& best) {
     outside_.reset(outsideByProbability_, pin_);
 }
 
+int BEEMSearch::drawLocalSample(RNG& rng, int bestSize, double quality, std::vector<int>& sample) {
+    const int k = std::min(bestSize / 2, params_.maxInnerSample - 1);
+    sample.clear();
+    best_.draw(rng, k, sample);
+    if (quality < 1.0) {
+        drawn_.clear();
+        outside_.draw(rng, 1, drawn_);
+        return drawn_[0];
+    }
+    return outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
+}
+
 Model BEEMSearch::run(BEEMReport& report) {
     const int n = (int)corr_.size();
     RNG rng((uint64)(int64)params_.randomSeed);
@@ -58,7 +70,7 @@ Model BEEMSearch::run(BEEMReport& report) {
                               params_.exploitSetsOnce);
     BEEMTermination termination(n);
     Model best, candidate;
-    std::vector<int> sample, members, drawn;
+    std::vector<int> sample, members;
     std::vector<PointPair> buffer;
     size_t bestGlobal = 0, bestLocal = 0;
     double quality = 0, pomOfBest = 0;
@@ -117,15 +129,7 @@ Model BEEMSearch::run(BEEMReport& report) {
                     report.stopReason = BEEMReport::STOP_CONVERGED;
                     break;
                 }
-                const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
-                best_.draw(rng, k, sample);
-                if (quality < 1.0) {
-                    drawn.clear();
-                    outside_.draw(rng, 1, drawn);
-                    extra = drawn[0];
-                } else {
-                    extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
-                }
+                extra = drawLocalSample(rng, (int)best.support.size(), quality, sample);
                 report.localExplorations++;
             }
             report.iterations++;
@@ -138,10 +142,7 @@ Model BEEMSearch::run(BEEMReport& report) {
                 const uint64 state = rng.state;
                 const size_t next = nextOutside_;
                 if (rng.uniform(0.0, 1.0) < quality) {
-                    const int k = std::min((int)best.support.size() / 2, params_.maxInnerSample - 1);
-                    ahead.sample.clear();
-                    best_.draw(rng, k, ahead.sample);
-                    ahead.extra = outsideByProbability_[nextOutside_++ % outsideByProbability_.size()];
+                    ahead.extra = drawLocalSample(rng, (int)best.support.size(), quality, ahead.sample);
                     ahead.rngState = rng.state;
                     ahead.nextOutside = nextOutside_;
                     ahead.exploitations = report.exploitations;

@@ -23,6 +23,10 @@ public:
 
 private:
     void bestUpdated(const Model& best);
+    // Local exploration's sample (Section VI): min(|S_best| / 2, N_F - 1) from S_best, by P_in, into
+    // @p sample, and the one correspondence from outside it, which is returned: drawn by P_in while
+    // P_q < 1, the next in decreasing P_in once P_q = 1.
+    int drawLocalSample(RNG& rng, int bestSize, double quality, std::vector<int>& sample);
 
     const std::vector<SiftCorrespondence>& corr_;
     const std::vector<double>& pin_;
@@ -33,6 +37,7 @@ private:
     std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
     size_t nextOutside_ = 0;
     std::vector<char> inBest_;
+    std::vector<int> drawn_;  // drawLocalSample's draw from outside S_best
 };
 
 }  // namespace detail
