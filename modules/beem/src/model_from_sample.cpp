@@ -14,6 +14,13 @@ void addCentre(const SiftCorrespondence& c, std::vector<PointPair>& out) {
 void addFour(const SiftCorrespondence& c, std::vector<PointPair>& out) {
     for (int k = 0; k < 4; k++) out.emplace_back(c.x1[k], c.y1[k], c.x2[k], c.y2[k]);
 }
+// A local-exploration sample of |S| >= 7: the centres of the sample and the four points of the extra.
+void setCentresAndExtra(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample,
+                        int extra, std::vector<PointPair>& out) {
+    out.clear();
+    for (int i : sample) addCentre(corr[i], out);
+    addFour(corr[extra], out);
+}
 }  // namespace
 
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
@@ -27,8 +34,7 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
         return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F[0]);
     }
     if (extra >= 0) {
-        for (int i : sample) addCentre(corr[i], buffer);
-        addFour(corr[extra], buffer);
+        setCentresAndExtra(corr, sample, extra, buffer);
         return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
     }
     for (int i : sample) addCentre(corr[i], buffer);
@@ -49,9 +55,7 @@ void modelFromSamplePair(const std::vector<SiftCorrespondence>& corr, const std:
     int n[2];
     Eigen::Matrix3d solved[2];
     for (int l = 0; l < 2; l++) {
-        buffer[l]->clear();
-        for (int i : *sample[l]) addCentre(corr[i], *buffer[l]);
-        addFour(corr[extra[l]], *buffer[l]);
+        setCentresAndExtra(corr, *sample[l], extra[l], *buffer[l]);
         pairs[l] = buffer[l]->data();
         n[l] = (int)buffer[l]->size();
     }
