@@ -48,7 +48,9 @@ TEST(BEEM_Estimator, dominant_plane_low_inlier_rate) {
         expectValidModel(F, mask, c, params.threshold);
         successes += isSuccess(c, mask);
         EXPECT_EQ(report.inliers, countNonZero(mask));
-        EXPECT_EQ(BEEMReport::STOP_CONVERGED, report.stopReason);
+        EXPECT_TRUE(report.stopReason == BEEMReport::STOP_CONVERGED ||
+                    report.stopReason == BEEMReport::STOP_NOT_DEGENERATE)
+            << report.stopReason;
         EXPECT_LT(report.iterations, 2000) << "samples of the order of the outliers";
     }
     EXPECT_GE(successes, 9);
@@ -176,7 +178,7 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
 struct OnAndOff {
     BEEMReport on, off;
     int inliersOn = 0, inliersOff = 0;  // labelled inliers in each mask
-    bool successOn = false;
+    bool successOn = false, successOff = false;
 };
 OnAndOff estimateOnAndOff(const TwoViewCase& c, BEEMParams on, BEEMParams off, int seed) {
     on.randomSeed = off.randomSeed = seed;
@@ -189,6 +191,7 @@ OnAndOff estimateOnAndOff(const TwoViewCase& c, BEEMParams on, BEEMParams off, i
     r.inliersOn = scoreRun(c, a).inliersFound;
     r.inliersOff = scoreRun(c, b).inliersFound;
     r.successOn = !a.F.empty() && isSuccess(c, a.mask);
+    r.successOff = !b.F.empty() && isSuccess(c, b.mask);
     return r;
 }
 
@@ -202,9 +205,12 @@ TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
     for (int s = 0; s < 8; s++) {
         const TwoViewCase c =
             usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
-        BEEMParams off;
+        // The screening is of the final sweep's hypotheses: the paper's rule runs it on every scene.
+        BEEMParams on;
+        on.sweepIfDegenerate = false;
+        BEEMParams off = on;
         off.screenLocalHypotheses = false;
-        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), off, s);
+        const OnAndOff r = estimateOnAndOff(c, on, off, s);
         screened += r.inliersOn;
         full += r.inliersOff;
         rejections += r.on.sprtRejections;
@@ -222,9 +228,12 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     for (int s = 0; s < 8; s++) {
         const TwoViewCase c =
             usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.3, 0.7, 300, 60 + s));
-        BEEMParams off;
+        // Most of those runs start from the final sweep's hypotheses: the paper's rule runs it.
+        BEEMParams on;
+        on.sweepIfDegenerate = false;
+        BEEMParams off = on;
         off.exploitSetsOnce = false;
-        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), off, s);
+        const OnAndOff r = estimateOnAndOff(c, on, off, s);
         once += r.inliersOn;
         again += r.inliersOff;
         samplesOnce += exploitationSamples(r.on);
@@ -235,60 +244,119 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     EXPECT_GE(once, again - 2) << "labelled inliers found with and without the rule";
 }
 
-TEST(BEEM_Estimator, paired_local_fits_change_nothing) {
-    // Once P_q = 1 the search draws local samples one iteration ahead and fits them in pairs; it
-    // must make exactly the search that fits them one by one (OPENCV_BEEM_NO_PAIRED_FITS=1).
-    struct Run {
-        Mat F, mask;
-        BEEMReport report;
-    };
-    struct Switch {  // sets the variable, and gives the user's value back at the end
-        std::string saved;
-        Switch() {
-            const char* previous = std::getenv("OPENCV_BEEM_NO_PAIRED_FITS");
-            saved = previous ? previous : "";  // an empty value, as "0", means paired fits
-        }
-        ~Switch() { set(saved.c_str()); }
-        static void set(const char* value) {
-#ifdef _WIN32
-            _putenv_s("OPENCV_BEEM_NO_PAIRED_FITS", value);
-#else
-            setenv("OPENCV_BEEM_NO_PAIRED_FITS", value, 1);
-#endif
-        }
-    } guard;
-    auto setSwitch = [](const char* value) { Switch::set(value); };
-    auto run = [&](const TwoViewCase& c, int seed, bool paired) {
-        setSwitch(paired ? "0" : "1");
-        BEEMParams params;
-        params.randomSeed = seed;
-        Run r;
-        r.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, r.mask, params, r.report);
-        return r;
-    };
-    int localSamples = 0, exploitations = 0;
-    for (int s = 0; s < 12; s++) {
-        const SceneKind kind = s % 3 == 0   ? SCENE_DOMINANT_PLANE
-                               : s % 3 == 1 ? SCENE_SMALL_REGION
-                                            : SCENE_GENERAL;
-        const TwoViewCase c =
-            usableSubset(scene(kind, s % 2 ? 0.1 : 0.3, 0.7, s % 4 < 2 ? 300 : 1000, 80 + s));
-        const Run a = run(c, s, true), b = run(c, s, false);
-        ASSERT_EQ(a.F.empty(), b.F.empty()) << "seed " << s;
-        if (!a.F.empty()) {
-            EXPECT_EQ(0, cvtest::norm(a.F, b.F, NORM_INF)) << "seed " << s;
-            EXPECT_EQ(0, cvtest::norm(a.mask, b.mask, NORM_INF)) << "seed " << s;
-        }
-        EXPECT_EQ(a.report.iterations, b.report.iterations) << "seed " << s;
-        EXPECT_EQ(a.report.localExplorations, b.report.localExplorations) << "seed " << s;
-        EXPECT_EQ(a.report.exploitations, b.report.exploitations) << "seed " << s;
-        EXPECT_EQ(a.report.sprtRejections, b.report.sprtRejections) << "seed " << s;
-        EXPECT_EQ(a.report.bestSupport, b.report.bestSupport) << "seed " << s;
-        localSamples += a.report.localExplorations;
-        exploitations += a.report.exploitations;
+// The two stopping rules, each with what it promises when it says it stopped.
+void expectStopInvariants(const BEEMReport& r, const BEEMParams& params, const std::string& where) {
+    if (r.stopReason == BEEMReport::STOP_CONVERGED) {
+        // Algorithm 1: |C| - |S_best| samples in a row at P_q = 1 without an update of S_best.
+        EXPECT_GE(r.iterations, r.usedCorrespondences - r.bestSupport) << where;
+        EXPECT_EQ(1.0, r.modelQuality) << where;
     }
-    EXPECT_GT(localSamples, 1000);  // the final phases the pairing applies to
-    EXPECT_GT(exploitations, 24);   // and exploitations that make it draw pairs again
+    if (r.stopReason == BEEMReport::STOP_NOT_DEGENERATE) {
+        EXPECT_TRUE(params.sweepIfDegenerate) << where;
+        // S_best was trusted and neither planar nor in one region: the sweep was skipped.
+        EXPECT_EQ(1.0, r.modelQuality) << where;
+        EXPECT_FALSE(r.degenerateSupport) << where;
+        EXPECT_LT(r.planarFraction, 0.85) << where;
+        EXPECT_GE(r.supportSpread, 0.3) << where;
+    }
+    if (!params.sweepIfDegenerate) {
+        EXPECT_NE(BEEMReport::STOP_NOT_DEGENERATE, r.stopReason) << where;
+    }
+}
+
+TEST(BEEM_Estimator, stopping_rules_hold_their_invariants) {
+    int notDegenerate = 0, converged = 0;
+    for (int s = 0; s < 12; s++) {
+        const int kind = s % 3 == 0 ? SCENE_DOMINANT_PLANE : s % 3 == 1 ? SCENE_SMALL_REGION : SCENE_GENERAL;
+        const TwoViewCase c =
+            usableSubset(scene(kind, s % 2 ? 0.1 : 0.3, 0.7 + 0.025 * (s % 4), 300, 90 + s));
+        for (int paper = 0; paper < 2; paper++) {
+            BEEMParams params;
+            params.randomSeed = s;
+            params.sweepIfDegenerate = paper == 0;
+            BEEMReport r;
+            Mat mask;
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, r);
+            expectStopInvariants(r, params, format("seed %d, %s rule", s, paper ? "paper's" : "new"));
+            notDegenerate += r.stopReason == BEEMReport::STOP_NOT_DEGENERATE;
+            converged += r.stopReason == BEEMReport::STOP_CONVERGED;
+        }
+    }
+    EXPECT_GT(notDegenerate, 0);  // both invariants were put to the test
+    EXPECT_GE(converged, 12);     // every run of the paper's rule, and the degenerate ones of the new
+}
+
+TEST(BEEM_Estimator, final_sweep_only_where_degenerate) {
+    // The new rule skips the sweep on a non-degenerate S_best: the paper's rule needs at least
+    // |C| - |S_best| samples there, the new one far fewer, and finds what the paper's finds.
+    int samplesNew = 0, sweepSamples = 0, successNew = 0, successPaper = 0;
+    const int runs = 8;
+    for (int s = 0; s < runs; s++) {
+        const TwoViewCase c = usableSubset(scene(SCENE_GENERAL, 0.4, 0, s % 2 ? 300 : 1000, 300 + s));
+        BEEMParams paper;
+        paper.sweepIfDegenerate = false;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, s);
+        EXPECT_EQ(BEEMReport::STOP_NOT_DEGENERATE, r.on.stopReason) << "seed " << s;
+        EXPECT_FALSE(r.on.degenerateSupport) << "seed " << s;
+        samplesNew += r.on.iterations;
+        sweepSamples += r.off.usedCorrespondences - r.off.bestSupport;
+        successNew += r.successOn;
+        successPaper += r.successOff;
+        EXPECT_GE(r.inliersOn, r.inliersOff - 2) << "seed " << s;
+    }
+    EXPECT_LT(4 * samplesNew, sweepSamples) << "samples of the new rule, and of the paper's sweep alone";
+    EXPECT_EQ(runs, successNew);
+    EXPECT_EQ(runs, successPaper);
+}
+
+TEST(BEEM_Estimator, degeneracy_is_reported) {
+    // All inliers on one plane: F is not unique, and the report says so. Inliers spread in depth:
+    // it does not. All inliers in one small region: their spread is small.
+    for (int s = 0; s < 4; s++) {
+        const struct {
+            int kind;
+            double share;
+        } kinds[3] = {{SCENE_DOMINANT_PLANE, 1.0}, {SCENE_GENERAL, 0.0}, {SCENE_SMALL_REGION, 1.0}};
+        for (int k = 0; k < 3; k++) {
+            const TwoViewCase c =
+                usableSubset(scene(kinds[k].kind, 0.4, kinds[k].share, 600, 500 + 10 * s + k));
+            BEEMParams params;
+            params.randomSeed = s;
+            BEEMReport r;
+            Mat mask;
+            Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, r);
+            ASSERT_FALSE(F.empty()) << "seed " << s << " kind " << k;
+            if (k == 0) {
+                EXPECT_GE(r.planarFraction, 0.85) << "seed " << s;
+                EXPECT_TRUE(r.degenerateSupport) << "seed " << s;
+            } else if (k == 1) {
+                EXPECT_LT(r.planarFraction, 0.85) << "seed " << s;
+                EXPECT_GE(r.supportSpread, 0.3) << "seed " << s;
+                EXPECT_FALSE(r.degenerateSupport) << "seed " << s;
+            } else {
+                EXPECT_LT(r.supportSpread, 0.3) << "seed " << s;
+                EXPECT_TRUE(r.degenerateSupport) << "seed " << s;
+            }
+        }
+    }
+}
+
+TEST(BEEM_Estimator, escapes_a_degeneracy_holding_all_but_a_few_inliers) {
+    // The final sweep's purpose: a plane or a small region holds 95-98% of the inliers, at 10-30%
+    // inliers. Whatever decides when the sweep runs must still find the few off it, every time.
+    // (At N = 300 such a scene has one or two inliers off the degeneracy; there the paper's sweep
+    // itself fails on some seeds, with either rule.)
+    for (int s = 0; s < 8; s++) {
+        const int kind = s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE;
+        const double rate = 0.1 + 0.2 * (s / 2) / 3.0, share = 0.95 + 0.01 * (s % 4);
+        const TwoViewCase c = usableSubset(scene(kind, rate, share, 1000, 700 + s));
+        BEEMParams params;
+        params.randomSeed = s;
+        Mat mask;
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+        ASSERT_FALSE(F.empty()) << "seed " << s;
+        EXPECT_TRUE(isSuccess(c, mask)) << "seed " << s << ": " << c.description;
+    }
 }
 
 TEST(BEEM_Estimator, final_model_keeps_a_small_support) {

@@ -1,9 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "beem_search.hpp"
 
-#include <cstdlib>
-#include <cstring>
-
 #include "precomp.hpp"
 
 namespace cv {
@@ -30,7 +27,12 @@ double sprtBadFraction(int n) {
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
                        const std::vector<double>& inlierProbability, const BEEMParams& params,
                        const OutlierSupportDistribution& pom)
-    : corr_(corr), pin_(inlierProbability), params_(params), pom_(pom), scorer_(corr, params.threshold) {}
+    : corr_(corr),
+      pin_(inlierProbability),
+      params_(params),
+      pom_(pom),
+      scorer_(corr, params.threshold),
+      degeneracy_(corr, params.threshold) {}
 
 void BEEMSearch::bestUpdated(const Model& best) {
     const int n = (int)corr_.size();
@@ -75,106 +77,58 @@ Model BEEMSearch::run(BEEMReport& report) {
     size_t bestGlobal = 0, bestLocal = 0;
     double quality = 0, pomOfBest = 0;
     int pomSupport = -1;
+    // The S_best whose shape was last assessed (counted by its updates), and that shape.
+    int bestVersion = 0, assessedVersion = -1;
+    SupportShape shape;
     report.stopReason = BEEMReport::STOP_MAX_ITERATIONS;
     const double logFailure = std::log(1.0 - params_.confidence);
+    // Eq. (1) for 2-SIFT samples: the global samples after which one of them was drawn from a
+    // support of this size with probability BEEMParams::confidence.
+    const auto ransacBound = [n, logFailure](size_t support) {
+        const double w = (double)support / n;
+        return w < 1 ? logFailure / std::log(1.0 - w * w) : 0.0;
+    };
+    // The same bound for samples drawn by P_in, as global exploration draws them: w is the share
+    // of the P_in mass that the support holds.
+    double allMass = 0;
+    for (double p : pin_) allMass += p;
+    const auto weightedBound = [&](const std::vector<int>& support) {
+        double mass = 0;
+        for (int i : support) mass += pin_[i];
+        const double w = allMass > 0 ? mass / allMass : 1.0;
+        return w < 1 ? logFailure / std::log(1.0 - w * w) : 0.0;
+    };
     const double badFraction = sprtBadFraction(n);
 
-    // Once P_q = 1, the samples of the final phase are drawn one iteration ahead, in pairs, so that
-    // their two eight-point fits share one null-space solve (fundamental8ptPair). The second is
-    // drawn with the random numbers its own iteration would use if the first changed nothing, and
-    // is used only then: after an exploitation (which draws from the generator) or a new S_best it
-    // is dropped and drawn again. So the search is the same, sample for sample, as one drawn
-    // iteration by iteration.
-    struct Ahead {
-        bool valid = false;
-        std::vector<int> sample;
-        int extra = -1, count = 0, exploitations = 0;
-        size_t bestSize = 0, nextOutside = 0;
-        uint64 rngState = 0;
-        Eigen::Matrix3d F[3];
-    } ahead;
-    std::vector<PointPair> aheadBuffer;
-    // A diagnostic switch, read once per search: OPENCV_BEEM_NO_PAIRED_FITS=1 fits every sample on
-    // its own, which must give the same search (a test compares the two).
-    const char* noPairs = std::getenv("OPENCV_BEEM_NO_PAIRED_FITS");
-    const bool pairFits = !(noPairs && noPairs[0] && std::strcmp(noPairs, "0") != 0);
-
     while (report.iterations < params_.maxIterations) {
-        Eigen::Matrix3d F[3];
-        int count = 0;
-        bool local;
-        if (ahead.valid && quality >= 1.0 && ahead.exploitations == report.exploitations &&
-            ahead.bestSize == best.support.size()) {
-            // This iteration's draws, made with the last one's.
-            local = true;
-            sample.swap(ahead.sample);
-            rng.state = ahead.rngState;
-            nextOutside_ = ahead.nextOutside;
-            count = ahead.count;
-            for (int m = 0; m < count; m++) F[m] = ahead.F[m];
-            ahead.valid = false;
-            report.localExplorations++;
-            report.iterations++;
+        // Model quality estimation chooses the state: local exploration with probability P_q;
+        // global exploration while a non-degenerate S_best at P_q = 1 is being confirmed.
+        const bool confirming = params_.sweepIfDegenerate && quality >= 1.0 && !shape.degenerate;
+        const bool local = !confirming && best.support.size() >= 2 && rng.uniform(0.0, 1.0) < quality;
+        sample.clear();
+        int extra = -1;
+        if (!local) {
+            all_.draw(rng, 2, sample);
+            report.globalExplorations++;
         } else {
-            ahead.valid = false;
-            // Model quality estimation chose the state: local exploration with probability P_q.
-            local = best.support.size() >= 2 && rng.uniform(0.0, 1.0) < quality;
-            sample.clear();
-            int extra = -1;
-            if (!local) {
-                all_.draw(rng, 2, sample);
-                report.globalExplorations++;
-            } else {
-                if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
-                    report.stopReason = BEEMReport::STOP_CONVERGED;
-                    break;
-                }
-                extra = drawLocalSample(rng, (int)best.support.size(), quality, sample);
-                report.localExplorations++;
+            if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
+                report.stopReason = BEEMReport::STOP_CONVERGED;
+                break;
             }
-            report.iterations++;
-
-            bool paired = false;
-            if (pairFits && local && quality >= 1.0 && params_.screenLocalHypotheses &&
-                report.iterations < params_.maxIterations) {
-                // The next iteration's draws: its choice of state (local at P_q = 1, unless the draw
-                // is exactly 1), its sample from S_best and the next correspondence outside it.
-                const uint64 state = rng.state;
-                const size_t next = nextOutside_;
-                if (rng.uniform(0.0, 1.0) < quality) {
-                    ahead.extra = drawLocalSample(rng, (int)best.support.size(), quality, ahead.sample);
-                    ahead.rngState = rng.state;
-                    ahead.nextOutside = nextOutside_;
-                    ahead.exploitations = report.exploitations;
-                    ahead.bestSize = best.support.size();
-                    paired = true;
-                }
-                rng.state = state;
-                nextOutside_ = next;
-            }
-            if (paired) {
-                const std::vector<int>* samples[2] = {&sample, &ahead.sample};
-                const int extras[2] = {extra, ahead.extra};
-                std::vector<PointPair>* buffers[2] = {&buffer, &aheadBuffer};
-                Eigen::Matrix3d fits[2][3];
-                int counts[2];
-                modelFromSamplePair(corr_, samples, extras, buffers, fits, counts);
-                count = counts[0];
-                ahead.count = counts[1];
-                for (int m = 0; m < count; m++) F[m] = fits[0][m];
-                for (int m = 0; m < ahead.count; m++) ahead.F[m] = fits[1][m];
-                ahead.valid = true;
-            } else {
-                count = modelFromSample(corr_, sample, extra, buffer, F);
-            }
+            extra = drawLocalSample(rng, (int)best.support.size(), quality, sample);
+            report.localExplorations++;
         }
+        report.iterations++;
+        Eigen::Matrix3d F[3];
+        const int count = modelFromSample(corr_, sample, extra, buffer, F);
+
         // Each state sends a hypothesis to exploitation only when its support is the largest found
         // in that state (Algorithm 1). Once S_best is trusted (P_q = 1), a local hypothesis whose
         // support rate is clearly below that bar is recognised after a few correspondences by a
         // sequential test, and only the others are scored on all of C: this keeps the
         // |C| - |S_best| samples of the final phase from costing |C| each.
         size_t& stateBest = local ? bestLocal : bestGlobal;
-        const bool screen = params_.screenLocalHypotheses && local && quality >= 1.0;
+        const bool screen = params_.screenLocalHypotheses && quality >= 1.0;
         const double epsilon = (double)stateBest / n;
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
@@ -203,6 +157,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             if (candidate.support.size() > best.support.size()) {
                 best = candidate;
                 bestUpdated(best);
+                bestVersion++;
                 updated = true;
             }
         }
@@ -220,17 +175,33 @@ Model BEEMSearch::run(BEEMReport& report) {
             report.stopReason = BEEMReport::STOP_CONVERGED;
             break;
         }
+        // The final sweep (local exploration at P_q = 1 until |C| - |S_best| samples have not
+        // changed S_best) can only help an S_best held by a plane or a small region. One that is
+        // neither is confirmed by global exploration instead, until the standard bound of eq. (1)
+        // for 2-SIFT samples at its inlier rate (BEEMParams::sweepIfDegenerate).
+        if (params_.sweepIfDegenerate && quality >= 1.0) {
+            if (assessedVersion != bestVersion) {
+                shape = degeneracy_.assess(best.support);
+                assessedVersion = bestVersion;
+            }
+            if (!shape.degenerate && report.globalExplorations >= weightedBound(best.support)) {
+                report.stopReason = BEEMReport::STOP_NOT_DEGENERATE;
+                break;
+            }
+        }
         // A best model that never reaches P_q = 1 is not left to run to the cap when the standard
         // bound of eq. (1) for 2-SIFT samples at its inlier rate says the search is complete.
         if (quality < 1.0 && !best.support.empty()) {
-            const double w = (double)best.support.size() / n;
-            const double needed = w < 1 ? logFailure / std::log(1.0 - w * w) : 0;
-            if (report.globalExplorations >= needed) {
+            if (report.globalExplorations >= ransacBound(best.support.size())) {
                 report.stopReason = BEEMReport::STOP_RANSAC_BOUND;
                 break;
             }
         }
     }
+    if (assessedVersion != bestVersion && !best.support.empty()) shape = degeneracy_.assess(best.support);
+    report.planarFraction = shape.planarFraction;
+    report.supportSpread = shape.spread;
+    report.degenerateSupport = shape.degenerate;
     report.modelQuality = quality;
     report.bestSupport = (int)best.support.size();
     return best;

@@ -3,6 +3,7 @@
 #define OPENCV_BEEM_BEEM_SEARCH_HPP
 
 #include "exploitation.hpp"
+#include "support_degeneracy.hpp"
 #include "weighted_sampler.hpp"
 
 namespace cv {
@@ -12,7 +13,9 @@ namespace detail {
 /** The search of Algorithm 1 over the used correspondences C: global exploration (two SIFT
     correspondences drawn by P_in), exploitation, model quality estimation and local exploration
     (a sample of S_best plus one correspondence of C \ S_best), until the stopping criterion of
-    Section VI or the iteration cap. C must be in a random order: the sequential test of local
+    Section VI or the iteration cap. With BEEMParams::sweepIfDegenerate, a non-degenerate S_best at
+    P_q = 1 (SupportDegeneracy) is confirmed by global samples up to eq. (1)'s bound instead of the
+    final sweep. C must be in a random order: the sequential test of local
     hypotheses reads it front to back as a random sample. */
 class BEEMSearch {
 public:
@@ -33,6 +36,7 @@ private:
     const BEEMParams& params_;
     const OutlierSupportDistribution& pom_;
     SupportScorer scorer_;
+    SupportDegeneracy degeneracy_;
     WeightedSampler all_, best_, outside_;
     std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
     size_t nextOutside_ = 0;

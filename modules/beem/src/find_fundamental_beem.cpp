@@ -21,7 +21,8 @@ BEEMParams::BEEMParams()
       adaptPrior(true),
       refineIterations(5),
       screenLocalHypotheses(true),
-      exploitSetsOnce(true) {}
+      exploitSetsOnce(true),
+      sweepIfDegenerate(true) {}
 
 BEEMReport::BEEMReport()
     : iterations(0),
@@ -37,7 +38,14 @@ BEEMReport::BEEMReport()
       inliers(0),
       modelQuality(0),
       stopReason(STOP_NONE),
-      modelFound(false) {}
+      modelFound(false),
+      planarFraction(0),
+      supportSpread(1),
+      degenerateSupport(false),
+      priorTime(0),
+      pointsTime(0),
+      searchTime(0),
+      refineTime(0) {}
 
 namespace {
 
@@ -155,12 +163,21 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     RNG orderRng((uint64)(int64)params.randomSeed ^ 0x9e3779b97f4a7c15ULL);
     for (size_t j = 0; j + 1 < usedIndex.size(); j++)
         std::swap(usedIndex[j], usedIndex[j + orderRng.uniform(0, (int)(usedIndex.size() - j))]);
+    int64 tick = getTickCount();
+    // Milliseconds since the last call, for the stage times of the report.
+    const auto lap = [&tick]() {
+        const int64 now = getTickCount();
+        const double ms = 1000.0 * (double)(now - tick) / getTickFrequency();
+        tick = now;
+        return ms;
+    };
     std::vector<beem::detail::SiftCorrespondence> corr;
     corr.reserve(usedIndex.size());
     for (int i : usedIndex)
         corr.push_back(beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i], params.threshold,
                                                             params.pointOffset));
     report.usedCorrespondences = (int)corr.size();
+    report.pointsTime = lap();
 
     const beem::InlierRateFit fit =
         prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
@@ -178,9 +195,11 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         for (size_t j = 0; j < corr.size(); j++) used[j] = ratios[usedIndex[j]];
         const std::vector<double> pin =
             prior->inlierProbabilities(used, alpha, fit.scale, params.ratioThreshold);
+        report.priorTime = lap();
 
         beem::detail::BEEMSearch search(corr, pin, params, *pom);
         const beem::detail::Model best = search.run(report);
+        report.searchTime = lap();
         Eigen::Matrix3d Fe;
         // A model confirmed by fewer inliers than the eight-point minimum is not determined by its
         // support; at small |C| the fraction limit of P_om admits such chance models.
@@ -195,6 +214,9 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         } else {
             inliers.clear();
         }
+        report.refineTime = lap();
+    } else {
+        report.priorTime = lap();
     }
     report.inliers = (int)inliers.size();
     writeMask(mask, n, usedIndex, inliers);

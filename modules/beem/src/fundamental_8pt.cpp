@@ -39,27 +39,6 @@ int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool en
                                        F);
 }
 
-void fundamental8ptPair(const PointPair* const pairs[2], const int n[2], bool enforceRank2,
-                        Eigen::Matrix3d F[2], int count[2]) {
-    Normalization t1[2], t2[2];
-    bool valid[2];
-    for (int l = 0; l < 2; l++)
-        valid[l] = n[l] >= 8 && computeNormalizations(pairs[l], nullptr, n[l], t1[l], t2[l]);
-    if (!valid[0] || !valid[1]) {
-        for (int l = 0; l < 2; l++)
-            count[l] = valid[l] ? fundamental8pt(pairs[l], nullptr, n[l], enforceRank2, F[l]) : 0;
-        return;
-    }
-    const Matrix9d M[2] = {epipolarNormalMatrix(pairs[0], nullptr, n[0], t1[0], t2[0]),
-                           epipolarNormalMatrix(pairs[1], nullptr, n[1], t1[1], t2[1])};
-    const Matrix9d* m[2] = {&M[0], &M[1]};
-    Vector9d f[2];
-    Vector9d* basis[2] = {&f[0], &f[1]};
-    bool ok[2];
-    nullSpaces<2>(m, 1, basis, ok);
-    for (int l = 0; l < 2; l++) count[l] = ok[l] ? fromNullVector(f[l], t1[l], t2[l], enforceRank2, F[l]) : 0;
-}
-
 }  // namespace detail
 
 int fundamentalFromEightPoints(const std::vector<Point2d>& points1, const std::vector<Point2d>& points2,

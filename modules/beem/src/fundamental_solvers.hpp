@@ -16,11 +16,6 @@ using PointPair = Eigen::Vector4d;
 int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool enforceRank2,
                    Eigen::Matrix3d& F);
 
-/** fundamental8pt on two unweighted sets at once, each with the result it would have alone (bit for
-    bit), in less time than two calls: the two null-space solves share their dependency chains. */
-void fundamental8ptPair(const PointPair* const pairs[2], const int n[2], bool enforceRank2,
-                        Eigen::Matrix3d F[2], int count[2]);
-
 /** Seven-point algorithm on exactly seven pairs. Returns the number of real solutions (0..3). */
 int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]);
 

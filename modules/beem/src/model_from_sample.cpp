@@ -42,28 +42,6 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
     return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
 }
 
-void modelFromSamplePair(const std::vector<SiftCorrespondence>& corr, const std::vector<int>* const sample[2],
-                         const int extra[2], std::vector<PointPair>* const buffer[2], Eigen::Matrix3d F[2][3],
-                         int count[2]) {
-    // The common case, local exploration's centres plus its extra's four points, is solved as a
-    // pair; any other falls back to one call each.
-    if (extra[0] < 0 || extra[1] < 0 || sample[0]->size() < 6 || sample[1]->size() < 6) {
-        for (int l = 0; l < 2; l++) count[l] = modelFromSample(corr, *sample[l], extra[l], *buffer[l], F[l]);
-        return;
-    }
-    const PointPair* pairs[2];
-    int n[2];
-    Eigen::Matrix3d solved[2];
-    for (int l = 0; l < 2; l++) {
-        setCentresAndExtra(corr, *sample[l], extra[l], *buffer[l]);
-        pairs[l] = buffer[l]->data();
-        n[l] = (int)buffer[l]->size();
-    }
-    fundamental8ptPair(pairs, n, true, solved, count);
-    for (int l = 0; l < 2; l++)
-        if (count[l] > 0) F[l][0] = solved[l];
-}
-
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
                      SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
     buffer.clear();

@@ -21,12 +21,6 @@ namespace detail {
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
                     std::vector<PointPair>& buffer, Eigen::Matrix3d F[3]);
 
-/** modelFromSample on two samples at once, with the same results; local exploration's samples
-    (|S| >= 7 with an extra) share the null-space solve (fundamental8ptPair). */
-void modelFromSamplePair(const std::vector<SiftCorrespondence>& corr, const std::vector<int>* const sample[2],
-                         const int extra[2], std::vector<PointPair>* const buffer[2], Eigen::Matrix3d F[2][3],
-                         int count[2]);
-
 /** The linear fit on a support set (increasing indices): normalized eight-point with rank 2 on the
     centres, from @p moments moved to this set, or the 2-SIFT-NSC rule when the set has fewer than
     eight members. Returns 0 or 1. */

@@ -79,7 +79,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** Most iterations minimising the Sampson error of the final rank-2 refit; they stop earlier
         once one lowers that error by less than a relative 1e-6. Default 5. */
     CV_PROP_RW int refineIterations;
-    /** Once P_q = 1, screen each local-exploration hypothesis with a sequential probability ratio
+    /** Once P_q = 1, screen each hypothesis (of local exploration, and of the global samples that
+        confirm a non-degenerate S_best, see sweepIfDegenerate) with a sequential probability ratio
         test (Wald; the SPRT of Chum and Matas) of its support rate against the bar of exploitation
         (the largest support local exploration has found) before scoring it on all
         correspondences. A hypothesis that would pass the bar is rejected with probability at most
@@ -96,6 +97,21 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         without: the same success on the accuracy tests, and on the chessboard rig 260 of 260 runs
         with 147.3 against 147.4 inliers on average. Default true. */
     CV_PROP_RW bool exploitSetsOnce;
+    /** Run the final sweep only when S_best is degenerate. Once P_q = 1, Algorithm 1 explores
+        locally until |C| - |S_best| samples in a row (each a sample of S_best plus one
+        correspondence from outside it) have not changed S_best. That sweep is what finds the
+        inliers off a plane or off a small region, and it costs |C| hypotheses. With this on, it
+        runs only while S_best looks degenerate: a homography maps at least 85% of its centres
+        (within twice the threshold), or 85% of them lie in a region under 0.3 of the radius
+        that holds 85% of C (BEEMReport::planarFraction, ::supportSpread). An S_best that is
+        neither is confirmed by global exploration instead, until eq. (1)'s bound for 2-SIFT
+        samples drawn by P_in (w = the share of the P_in mass that S_best holds), and the search
+        ends there (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a
+        change to Algorithm 1's stopping rule; false gives the paper's. Measured on the benchmark
+        grid: the same success in every cell, and 2-6x less time from N = 300 up (at N = 10000,
+        70% inliers, 1359 samples became 16); on the accuracy tests and the chessboard rig the same
+        success. Default true. */
+    CV_PROP_RW bool sweepIfDegenerate;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
     Ptr<beem::RatioPrior> ratioPrior;
@@ -107,10 +123,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_WRAP BEEMReport();
     enum StopReason {
-        STOP_NONE = 0,           //!< the search did not run (too few usable correspondences)
-        STOP_CONVERGED = 1,      //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
-        STOP_RANSAC_BOUND = 2,   //!< the standard bound of eq. (1) for 2-SIFT samples was reached
-        STOP_MAX_ITERATIONS = 3  //!< BEEMParams::maxIterations samples were drawn
+        STOP_NONE = 0,            //!< the search did not run (too few usable correspondences)
+        STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
+        STOP_RANSAC_BOUND = 2,    //!< the standard bound of eq. (1) for 2-SIFT samples was reached
+        STOP_MAX_ITERATIONS = 3,  //!< BEEMParams::maxIterations samples were drawn
+        STOP_NOT_DEGENERATE = 4   //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
     };
     CV_PROP_RW int iterations;              //!< all samples drawn
     CV_PROP_RW int globalExplorations;      //!< global exploration samples (the paper's parenthesised count)
@@ -126,6 +143,19 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW double modelQuality;         //!< P_q of the best model when the search stopped
     CV_PROP_RW int stopReason;              //!< a StopReason
     CV_PROP_RW bool modelFound;             //!< false when an empty Mat was returned
+    /** The largest share of S_best's centres (a random subset of up to 256) that one homography
+        maps within twice the threshold: near 1 when F rests on one plane and is not unique. */
+    CV_PROP_RW double planarFraction;
+    /** The radius around their median that holds 85% of S_best's centres (view 1), over the same
+        radius for all of C: small when S_best sits in one region. */
+    CV_PROP_RW double supportSpread;
+    //! planarFraction >= 0.85 or supportSpread < 0.3: S_best alone may not determine F
+    CV_PROP_RW bool degenerateSupport;
+    // The time of each stage of the call, in milliseconds (cv::getTickCount).
+    CV_PROP_RW double priorTime;   //!< the inlier-rate fit and P_in of every correspondence
+    CV_PROP_RW double pointsTime;  //!< the four points of every keypoint
+    CV_PROP_RW double searchTime;  //!< the search of Algorithm 1, with the scorer's set-up
+    CV_PROP_RW double refineTime;  //!< the final rank-2 refit
 };
 
 /** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.

@@ -1,0 +1,198 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#include "support_degeneracy.hpp"
+
+#include <Eigen/Dense>
+
+#include "precomp.hpp"
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+namespace {
+
+// The centres of a subset, each view moved to its centroid and scaled to unit RMS distance, so that
+// the homography's linear systems are well conditioned.
+struct NormalizedCentres {
+    std::vector<double> x1, y1, x2, y2;
+    double scale2 = 1;  // pixels to the normalized units of view 2
+};
+
+NormalizedCentres normalizedCentres(const std::vector<SiftCorrespondence>& corr,
+                                    const std::vector<int>& members) {
+    NormalizedCentres p;
+    const size_t m = members.size();
+    p.x1.resize(m);
+    p.y1.resize(m);
+    p.x2.resize(m);
+    p.y2.resize(m);
+    double s[4] = {0, 0, 0, 0};
+    for (int i : members) {
+        s[0] += corr[i].x1[0];
+        s[1] += corr[i].y1[0];
+        s[2] += corr[i].x2[0];
+        s[3] += corr[i].y2[0];
+    }
+    for (double& v : s) v /= (double)m;
+    double d1 = 0, d2 = 0;
+    for (size_t j = 0; j < m; j++) {
+        const SiftCorrespondence& c = corr[members[j]];
+        p.x1[j] = c.x1[0] - s[0];
+        p.y1[j] = c.y1[0] - s[1];
+        p.x2[j] = c.x2[0] - s[2];
+        p.y2[j] = c.y2[0] - s[3];
+        d1 += p.x1[j] * p.x1[j] + p.y1[j] * p.y1[j];
+        d2 += p.x2[j] * p.x2[j] + p.y2[j] * p.y2[j];
+    }
+    const double k1 = d1 > 0 ? std::sqrt(m / d1) : 1, k2 = d2 > 0 ? std::sqrt(m / d2) : 1;
+    for (size_t j = 0; j < m; j++) {
+        p.x1[j] *= k1;
+        p.y1[j] *= k1;
+        p.x2[j] *= k2;
+        p.y2[j] *= k2;
+    }
+    p.scale2 = k2;
+    return p;
+}
+
+// The homography through four correspondences (h33 = 1); false when they do not determine one.
+bool homographyFromFour(const NormalizedCentres& p, const int idx[4], Eigen::Matrix<double, 9, 1>& h) {
+    Eigen::Matrix<double, 8, 8> A;
+    Eigen::Matrix<double, 8, 1> b;
+    for (int k = 0; k < 4; k++) {
+        const int j = idx[k];
+        const double x = p.x1[j], y = p.y1[j], u = p.x2[j], v = p.y2[j];
+        A.row(2 * k) << x, y, 1, 0, 0, 0, -u * x, -u * y;
+        A.row(2 * k + 1) << 0, 0, 0, x, y, 1, -v * x, -v * y;
+        b(2 * k) = u;
+        b(2 * k + 1) = v;
+    }
+    const Eigen::FullPivLU<Eigen::Matrix<double, 8, 8>> lu(A);
+    if (lu.rank() < 8) return false;
+    h.head<8>() = lu.solve(b);
+    h(8) = 1;
+    return h.allFinite();
+}
+
+// The least-squares homography of the listed correspondences (DLT: the smallest eigenvector of the
+// normal matrix); false with fewer than four.
+bool homographyFromMany(const NormalizedCentres& p, const std::vector<int>& idx,
+                        Eigen::Matrix<double, 9, 1>& h) {
+    if (idx.size() < 4) return false;
+    Eigen::Matrix<double, 9, 9> M = Eigen::Matrix<double, 9, 9>::Zero();
+    Eigen::Matrix<double, 9, 1> r1, r2;
+    for (int j : idx) {
+        const double x = p.x1[j], y = p.y1[j], u = p.x2[j], v = p.y2[j];
+        r1 << x, y, 1, 0, 0, 0, -u * x, -u * y, -u;
+        r2 << 0, 0, 0, x, y, 1, -v * x, -v * y, -v;
+        M.selfadjointView<Eigen::Lower>().rankUpdate(r1);
+        M.selfadjointView<Eigen::Lower>().rankUpdate(r2);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(M.selfadjointView<Eigen::Lower>());
+    if (eig.info() != Eigen::Success) return false;
+    h = eig.eigenvectors().col(0);
+    return h.allFinite();
+}
+
+// The correspondences that h maps from view 1 to within sqrt(thr2) of view 2 (normalized units).
+void homographyInliers(const NormalizedCentres& p, const Eigen::Matrix<double, 9, 1>& h, double thr2,
+                       std::vector<int>& inliers) {
+    inliers.clear();
+    for (size_t j = 0; j < p.x1.size(); j++) {
+        const double x = p.x1[j], y = p.y1[j];
+        const double w = h(6) * x + h(7) * y + h(8);
+        if (std::abs(w) < 1e-12) continue;
+        const double du = (h(0) * x + h(1) * y + h(2)) / w - p.x2[j];
+        const double dv = (h(3) * x + h(4) * y + h(5)) / w - p.y2[j];
+        if (du * du + dv * dv <= thr2) inliers.push_back((int)j);
+    }
+}
+
+std::vector<int> firstMembers(const std::vector<int>& support, size_t count) {
+    return std::vector<int>(support.begin(), support.begin() + std::min(count, support.size()));
+}
+
+}  // namespace
+
+constexpr double SupportDegeneracy::kDegenerateShare;
+constexpr double SupportDegeneracy::kRegionSpread;
+const int SupportDegeneracy::kSubset;
+
+SupportDegeneracy::SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold)
+    : corr_(corr), threshold_(threshold), allRadius_(0) {
+    std::vector<int> all(corr.size());
+    for (size_t i = 0; i < all.size(); i++) all[i] = (int)i;
+    allRadius_ = regionRadius(firstMembers(all, kSubset));
+}
+
+double SupportDegeneracy::regionRadius(const std::vector<int>& members) const {
+    if (members.empty()) return 0;
+    std::vector<double> x(members.size()), y(members.size());
+    for (size_t j = 0; j < members.size(); j++) {
+        x[j] = corr_[members[j]].x1[0];
+        y[j] = corr_[members[j]].y1[0];
+    }
+    const size_t mid = members.size() / 2;
+    std::nth_element(x.begin(), x.begin() + mid, x.end());
+    std::nth_element(y.begin(), y.begin() + mid, y.end());
+    const double mx = x[mid], my = y[mid];
+    std::vector<double> d2(members.size());
+    for (size_t j = 0; j < members.size(); j++) {
+        const double dx = corr_[members[j]].x1[0] - mx, dy = corr_[members[j]].y1[0] - my;
+        d2[j] = dx * dx + dy * dy;
+    }
+    const size_t q = std::min(d2.size() - 1, (size_t)std::ceil(kDegenerateShare * d2.size()) - 1);
+    std::nth_element(d2.begin(), d2.begin() + q, d2.end());
+    return std::sqrt(d2[q]);
+}
+
+double SupportDegeneracy::planarFraction(const std::vector<int>& members) const {
+    const int m = (int)members.size();
+    if (m < 5) return 1.0;  // four points always lie on a homography
+    const NormalizedCentres p = normalizedCentres(corr_, members);
+    const double thr = 2 * threshold_ * p.scale2;
+    const double thr2 = thr * thr;
+    // Samples for a 1/1000 chance of missing a plane that holds kDegenerateShare of the members.
+    const double allPlanar = std::pow(kDegenerateShare, 4);
+    const int samples = (int)std::ceil(std::log(1e-3) / std::log(1 - allPlanar));
+    const size_t enough = (size_t)std::ceil(kDegenerateShare * m);
+    RNG rng(0x48u + (uint64)m);
+    std::vector<int> inliers, refitted;
+    size_t best = 0;
+    for (int s = 0; s < samples && best < enough; s++) {
+        int idx[4];
+        for (int k = 0; k < 4; k++) {
+            bool repeated;
+            do {
+                idx[k] = rng.uniform(0, m);
+                repeated = false;
+                for (int l = 0; l < k; l++) repeated = repeated || idx[l] == idx[k];
+            } while (repeated);
+        }
+        Eigen::Matrix<double, 9, 1> h;
+        if (!homographyFromFour(p, idx, h)) continue;
+        homographyInliers(p, h, thr2, inliers);
+        if (inliers.size() <= best) continue;
+        best = inliers.size();
+        // A four-point homography carries the noise of its points; the fit on all its inliers
+        // holds the plane's other members as well.
+        if (homographyFromMany(p, inliers, h)) {
+            homographyInliers(p, h, thr2, refitted);
+            best = std::max(best, refitted.size());
+        }
+    }
+    return (double)best / m;
+}
+
+SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
+    SupportShape shape;
+    const std::vector<int> members = firstMembers(support, kSubset);
+    shape.planarFraction = planarFraction(members);
+    shape.spread = allRadius_ > 0 ? regionRadius(members) / allRadius_ : 1.0;
+    shape.degenerate = shape.planarFraction >= kDegenerateShare || shape.spread < kRegionSpread;
+    return shape;
+}
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv

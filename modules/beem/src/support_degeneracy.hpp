@@ -1,0 +1,63 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+#ifndef OPENCV_BEEM_SUPPORT_DEGENERACY_HPP
+#define OPENCV_BEEM_SUPPORT_DEGENERACY_HPP
+
+#include <vector>
+
+#include "two_sift_points.hpp"
+
+namespace cv {
+namespace beem {
+namespace detail {
+
+/** What S_best looks like: whether one homography or one small image region holds most of it. */
+struct SupportShape {
+    double planarFraction = 0;  // the largest share of the members one homography explains
+    double spread = 1;          // their spread over that of all of C (see SupportDegeneracy)
+    bool degenerate = false;    // planarFraction >= kDegenerateShare or spread < kRegionSpread
+};
+
+/** Evidence about S_best that decides whether the final sweep of local exploration (Section VI: a
+    sample of S_best plus each correspondence of C \ S_best in turn) can still change it. The sweep
+    exists for an S_best that holds only the inliers of a plane or of a small region: their F is
+    not pinned down by them, and the inliers off the degeneracy are found one by one. An S_best
+    that is neither is explained by one F, which the sweep only confirms.
+
+    Both tests look at a random subset of S_best (its first kSubset members: C is in a random
+    order) and at the keypoint centres:
+    - planar: the largest share of the subset that one homography maps from view 1 to view 2
+      within twice the threshold (4-point samples from the subset, each best one re-fitted on its
+      inliers by least squares; enough samples to find a plane holding kDegenerateShare of them
+      but for a 1/1000 chance);
+    - region: the radius around their median that holds kDegenerateShare of them, over the same
+      radius for C; below kRegionSpread they sit in one small region.
+    Deterministic: the same C and support give the same shape. */
+class SupportDegeneracy {
+public:
+    /** The share of S_best a plane or a region must hold for the sweep to run. With 70% of the
+        inliers on a plane (the benchmark's hard scenes) the right S_best is not degenerate, and
+        the planar S_best that misses the other 30% is. */
+    static constexpr double kDegenerateShare = 0.85;
+    /** A region is small when its radius is under this share of C's (one region of the synthetic
+        scenes, 12% of the image's width and height: about 0.15). */
+    static constexpr double kRegionSpread = 0.3;
+    static const int kSubset = 256;
+
+    SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold);
+    SupportShape assess(const std::vector<int>& support) const;
+
+private:
+    double planarFraction(const std::vector<int>& members) const;
+    // The radius around the coordinate-wise median of view 1 that holds kDegenerateShare of them.
+    double regionRadius(const std::vector<int>& members) const;
+
+    const std::vector<SiftCorrespondence>& corr_;
+    double threshold_;
+    double allRadius_;
+};
+
+}  // namespace detail
+}  // namespace beem
+}  // namespace cv
+
+#endif  // OPENCV_BEEM_SUPPORT_DEGENERACY_HPP
