@@ -34,12 +34,17 @@ set(BEEM_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/modules/beem)
 file(GLOB BEEM_SOURCES CONFIGURE_DEPENDS ${BEEM_MODULE_DIR}/src/*.cpp)
 add_library(opencv_beem SHARED ${BEEM_SOURCES})
 target_include_directories(opencv_beem PUBLIC ${BEEM_MODULE_DIR}/include ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(opencv_beem PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
+# The library needs only these; calib3d and imgcodecs are for the evaluation kit.
+target_link_libraries(opencv_beem PUBLIC opencv_core opencv_flann opencv_features2d PRIVATE Eigen3::Eigen)
 # CV_EXPORTS only marks symbols visible when CVAPI_EXPORTS is defined (an OpenCV build does it).
 target_compile_definitions(opencv_beem PRIVATE CVAPI_EXPORTS)
 target_compile_options(opencv_beem PRIVATE ${BEEM_WARNING_FLAGS} ${BEEM_FP_FLAGS})
 set_target_properties(opencv_beem PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
                                              VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+if(BEEM_BUILD_SAMPLES OR BEEM_BUILD_TESTS)
+  add_subdirectory(modules/beem/eval)
+endif()
 
 if(BEEM_BUILD_SAMPLES)
   add_subdirectory(samples)
@@ -52,12 +57,12 @@ if(BEEM_BUILD_TESTS)
   add_executable(opencv_test_beem ${BEEM_TEST_SOURCES})
   # Eigen for the tests that include the solver's header-only internals (as OpenCV's own tests
   # include their module's src/ headers); in an OpenCV tree every target already has it.
-  target_link_libraries(opencv_test_beem PRIVATE opencv_beem beem_opencv_ts Eigen3::Eigen)
+  target_link_libraries(opencv_test_beem PRIVATE opencv_beem beem_eval_kit beem_opencv_ts Eigen3::Eigen)
   target_compile_options(opencv_test_beem PRIVATE ${BEEM_WARNING_FLAGS} ${BEEM_FP_FLAGS})
 
   file(GLOB BEEM_PERF_SOURCES CONFIGURE_DEPENDS perf/*.cpp)
   add_executable(opencv_perf_beem ${BEEM_PERF_SOURCES})
-  target_link_libraries(opencv_perf_beem PRIVATE opencv_beem beem_opencv_ts)
+  target_link_libraries(opencv_perf_beem PRIVATE opencv_beem beem_eval_kit beem_opencv_ts)
   target_compile_options(opencv_perf_beem PRIVATE ${BEEM_WARNING_FLAGS} ${BEEM_FP_FLAGS})
 
   add_test(NAME opencv_test_beem COMMAND opencv_test_beem)

@@ -6,6 +6,9 @@
 #include <opencv2/beem.hpp>
 #include <tuple>
 
+#include "beem_eval/evaluation.hpp"
+#include "beem_eval/synthetic_scene.hpp"
+
 namespace opencv_test {
 
 /** The synthetic scene of a perf test: N putative correspondences at the given inlier rate, the

@@ -20,6 +20,8 @@
 #include <sstream>
 #include <thread>
 
+#include "beem_eval/evaluation.hpp"
+#include "beem_eval/synthetic_scene.hpp"
 #include "benchmark_plot.hpp"
 
 using namespace cv;

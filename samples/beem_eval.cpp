@@ -15,6 +15,8 @@
 #include <opencv2/beem.hpp>
 #include <sstream>
 
+#include "beem_eval/evaluation.hpp"
+
 using namespace cv;
 using namespace cv::beem;
 

@@ -9,6 +9,8 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "beem_eval/real_scenes.hpp"
+
 using namespace cv;
 
 int main(int argc, char** argv) {

@@ -16,6 +16,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "beem_eval/real_scenes.hpp"
+
 using namespace cv;
 
 namespace {

@@ -13,6 +13,9 @@
 #include <opencv2/beem.hpp>
 #include <string>
 
+#include "beem_eval/real_scenes.hpp"
+#include "beem_eval/synthetic_scene.hpp"
+
 using namespace cv;
 using namespace cv::beem;
 

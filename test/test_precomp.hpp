@@ -6,6 +6,10 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/ts.hpp>
 
+#include "beem_eval/evaluation.hpp"
+#include "beem_eval/real_scenes.hpp"
+#include "beem_eval/synthetic_scene.hpp"
+
 namespace opencv_test {
 using namespace cv::beem;
 }  // namespace opencv_test

@@ -148,30 +148,5 @@ TwoViewCase readCase(const String& filename) {
     return c;
 }
 
-bool isSuccess(const TwoViewCase& c, InputArray mask) {
-    if (c.labels.empty()) CV_Error(Error::StsBadArg, "isSuccess: the case has no labels");
-    const Mat m = mask.getMat();
-    if (m.total() != c.labels.size() || m.channels() != 1)
-        CV_Error(Error::StsUnmatchedSizes,
-                 format("isSuccess: mask has %zu elements (%d channels), the case %zu labels", m.total(),
-                        m.channels(), c.labels.size()));
-    Mat accepted;
-    compare(m.reshape(1, 1), 0, accepted, CMP_NE);
-
-    // Integer counts keep the 75% / 50% boundaries exact.
-    int inliers = 0, acceptedInliers = 0, outside = 0, acceptedOutside = 0;
-    for (size_t i = 0; i < c.labels.size(); i++) {
-        if (c.labels[i] == LABEL_OUTLIER) continue;
-        const bool a = accepted.at<uchar>((int)i) != 0;
-        inliers++;
-        acceptedInliers += a;
-        if (c.labels[i] == LABEL_INLIER) {
-            outside++;
-            acceptedOutside += a;
-        }
-    }
-    return 4 * acceptedInliers >= 3 * inliers && 2 * acceptedOutside >= outside;
-}
-
 }  // namespace beem
 }  // namespace cv

@@ -19,7 +19,7 @@ and most of them on a plane or in one small region.
 @{
   @defgroup beem_prior Inlier priors: ratio densities and the outlier-model support distribution
   @defgroup beem_geometry Minimal solvers and point generation used by the estimator
-  @defgroup beem_data Two-view cases: matching, synthetic and real scenes, case files, evaluation
+  @defgroup beem_data Two-view cases: descriptor matching and case files
 @}
 */
 
@@ -166,10 +166,8 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
 //! @}
 }  // namespace cv
 
-#include "opencv2/beem/evaluation.hpp"
 #include "opencv2/beem/geometry.hpp"
 #include "opencv2/beem/prior.hpp"
-#include "opencv2/beem/real_scenes.hpp"
 #include "opencv2/beem/two_view_case.hpp"
 
 #endif  // OPENCV_BEEM_HPP

@@ -2,11 +2,14 @@
 //
 // Real two-view cases from the sample images: SIFT matching of image files, ground-truth labels
 // of a rectified pair from its disparity map, and unrelated pairs.
+#include "beem_eval/real_scenes.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <opencv2/beem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include "precomp.hpp"
 
 namespace cv {
 namespace beem {

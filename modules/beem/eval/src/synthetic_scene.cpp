@@ -1,7 +1,10 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include <opencv2/calib3d.hpp>
+#include "beem_eval/synthetic_scene.hpp"
 
-#include "precomp.hpp"
+#include <algorithm>
+#include <cmath>
+#include <opencv2/beem.hpp>
+#include <opencv2/calib3d.hpp>
 
 namespace cv {
 namespace beem {

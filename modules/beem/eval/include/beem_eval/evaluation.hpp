@@ -1,6 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#ifndef OPENCV_BEEM_EVALUATION_HPP
-#define OPENCV_BEEM_EVALUATION_HPP
+#ifndef BEEM_EVAL_EVALUATION_HPP
+#define BEEM_EVAL_EVALUATION_HPP
 
 #include <iosfwd>
 #include <map>
@@ -13,8 +13,10 @@ namespace cv {
 struct BEEMReport;
 namespace beem {
 
-//! @addtogroup beem_data
-//! @{
+/** @brief The success rule of the paper's Table II: the accepted correspondences include at least
+75% of all labelled inliers and at least 50% of the inliers outside the degenerate configuration
+(label 1; the second condition holds trivially when there are none). */
+bool isSuccess(const TwoViewCase& c, InputArray mask);
 
 /** @brief The estimators compared on two-view cases. */
 enum EvaluatedMethod {
@@ -30,13 +32,13 @@ enum EvaluatedMethod {
 };
 
 /** The name used in tables, e.g. "BEEM", "USAC_DEFAULT". */
-CV_EXPORTS std::string methodName(int method);
+std::string methodName(int method);
 /** The method of a name (as methodName), or -1. */
-CV_EXPORTS int methodFromName(const std::string& name);
+int methodFromName(const std::string& name);
 
 /** @brief One estimate: F (empty if none), the N x 1 CV_8U mask over all correspondences of the
     case, the time of the call alone, and BEEM's report (BEEM only). */
-struct CV_EXPORTS MethodRun {
+struct MethodRun {
     Mat F;
     Mat mask;
     double milliseconds = 0;
@@ -46,9 +48,8 @@ struct CV_EXPORTS MethodRun {
 /** @brief The point correspondences a cv::findFundamentalMat method is given: the keypoint centres
     of the correspondences with ratio <= @p ratioThreshold, in increasing ratio when @p sortByRatio
     (what USAC_PROSAC requires), else in their order; @p index maps them back to the case. */
-CV_EXPORTS void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio,
-                            std::vector<int>& index, std::vector<Point2f>& points1,
-                            std::vector<Point2f>& points2);
+void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio, std::vector<int>& index,
+                 std::vector<Point2f>& points1, std::vector<Point2f>& points2);
 
 /** @brief Runs one method on a case with the same settings for all: correspondences with a ratio
     above @p ratioThreshold are withheld from every method (mask 0), @p threshold (px) and
@@ -59,11 +60,11 @@ CV_EXPORTS void methodInput(const TwoViewCase& c, double ratioThreshold, bool so
     FM_LMEDS has no threshold: its own mask keeps every point under a multiple of the median error,
     which is most of the points once more than half are outliers. Its mask here is therefore the
     consensus set of its F at @p threshold (Sampson distance of the points), as BEEM's is. */
-CV_EXPORTS MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
-                               double ratioThreshold = 0.8);
+MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
+                    double ratioThreshold = 0.8);
 
 /** @brief How good an estimate is on a labelled case. */
-struct CV_EXPORTS CaseScore {
+struct CaseScore {
     /** isSuccess, and a model was returned; on a case without labelled inliers (an unrelated pair)
         the one right answer is no model, so there success means an empty F. */
     bool success = false;
@@ -74,15 +75,15 @@ struct CV_EXPORTS CaseScore {
 };
 
 /** Scores @p run on the labelled case @p c. */
-CV_EXPORTS CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run);
+CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run);
 
 /** The correspondences with ratio <= @p ratioThreshold: what the methods are given. */
-CV_EXPORTS TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold = 0.8);
+TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold = 0.8);
 
 /** @brief Per scene set and method: success rate, mean accepted correspondences, mean inliers and
     non-degenerate inliers found, median (over runs) of the median inlier error and median time;
     printed as one Markdown table, scene sets in the order they were first added. */
-class CV_EXPORTS EvaluationTable {
+class EvaluationTable {
 public:
     void add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds);
     /** Success rate in [0, 1] of a method on a scene set; -1 if no run was added. */
@@ -101,8 +102,7 @@ private:
     std::map<std::string, std::map<int, Cell>> cells_;
 };
 
-//! @}
 }  // namespace beem
 }  // namespace cv
 
-#endif  // OPENCV_BEEM_EVALUATION_HPP
+#endif  // BEEM_EVAL_EVALUATION_HPP

@@ -1,6 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#ifndef OPENCV_BEEM_REAL_SCENES_HPP
-#define OPENCV_BEEM_REAL_SCENES_HPP
+#ifndef BEEM_EVAL_REAL_SCENES_HPP
+#define BEEM_EVAL_REAL_SCENES_HPP
 
 #include <opencv2/beem/two_view_case.hpp>
 #include <opencv2/core.hpp>
@@ -10,32 +10,28 @@
 namespace cv {
 namespace beem {
 
-//! @addtogroup beem_data
-//! @{
-
 /** The folder of the sample images: $BEEM_DATA_DIR, else $HOME/.cache/beem/data (where
     scripts/setup.sh puts them). */
-CV_EXPORTS std::string sampleDataDir();
+std::string sampleDataDir();
 
 /** @brief Putative SIFT correspondences of two images: cv::SIFT::create() on each image (converted to
 grayscale and, when its scale is not 1, resized by it with INTER_AREA), then matchDescriptors.
 
 Keypoints are in the pixel coordinates of the resized images, whose sizes are stored in the case.
 Same images, same case. */
-CV_EXPORTS TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1 = 1,
-                                   double scale2 = 1);
+TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1 = 1, double scale2 = 1);
 
 /** matchImages on two image files; throws cv::Exception naming a file that cannot be read. The case's
     image1 / image2 are the file names without their folder. */
-CV_EXPORTS TwoViewCase matchImageFiles(const std::string& path1, const std::string& path2, double scale1 = 1,
-                                       double scale2 = 1);
+TwoViewCase matchImageFiles(const std::string& path1, const std::string& path2, double scale1 = 1,
+                            double scale2 = 1);
 
 /** The fundamental matrix of a rectified pair, x_R = x_L - d, y_R = y_L: x2^T F x1 = y1 - y2 = 0 with
     F = [[0, 0, 0], [0, 0, -1], [0, 1, 0]]. */
-CV_EXPORTS Matx33d rectifiedPairFundamental();
+Matx33d rectifiedPairFundamental();
 
 /** @brief How many correspondences a labelling put in each class. */
-struct CV_EXPORTS LabelCounts {
+struct LabelCounts {
     int inliers = 0;     //!< label 1
     int degenerate = 0;  //!< label 2
     int outliers = 0;    //!< label 0, clearly wrong
@@ -59,23 +55,23 @@ the inlier counts only look at labelled inliers.
        size); pixel centres are aligned as INTER_AREA resizing aligns them.
 @param inlierTolerance px, at the keypoints' scale. @param outlierTolerance px, at the keypoints' scale.
 */
-CV_EXPORTS LabelCounts labelByDisparity(TwoViewCase& c, const Mat& disparity, double scale,
-                                        double inlierTolerance = 2, double outlierTolerance = 8);
+LabelCounts labelByDisparity(TwoViewCase& c, const Mat& disparity, double scale, double inlierTolerance = 2,
+                             double outlierTolerance = 8);
 
 /** @brief The aloe case: aloeL.jpg / aloeR.jpg of @p dataDir matched by matchImages at @p scale and
 labelled by labelByDisparity with aloeGT.png (the full-resolution disparity of aloeL), tolerances
 2 and 8 px at that scale. There is no degenerate configuration: every inlier has label 1. */
-CV_EXPORTS TwoViewCase makeAloeCase(const std::string& dataDir = sampleDataDir(), double scale = 0.5);
+TwoViewCase makeAloeCase(const std::string& dataDir = sampleDataDir(), double scale = 0.5);
 
 /** @brief The inner chessboard corners found in both images of one stereo pair. */
-struct CV_EXPORTS ChessboardPair {
+struct ChessboardPair {
     std::string image1, image2;               //!< paths of the left and right images
     std::vector<Point2f> corners1, corners2;  //!< corners1[i] <-> corners2[i], in the undistorted images
 };
 
 /** @brief A stereo rig calibrated from chessboard views: each camera's intrinsics and lens distortion,
 and one F for all pairs, in the coordinates of the undistorted images. */
-struct CV_EXPORTS ChessboardRig {
+struct ChessboardRig {
     std::vector<ChessboardPair> pairs;
     Size imageSize;                  //!< of every image of the rig
     Mat cameraMatrix1, distCoeffs1;  //!< left camera (cv::calibrateCamera)
@@ -94,42 +90,41 @@ and the corners are undistorted: a fundamental matrix does not model lens distor
 lenses bend lines by several pixels at the image border, where much of a scene's SIFT matches are.
 F is then fundamentalFromChessboards of the undistorted corners of all pairs. Throws when fewer than
 three pairs are found. */
-CV_EXPORTS ChessboardRig calibrateChessboardRig(const std::string& dataDir = sampleDataDir(),
-                                                Size patternSize = Size(9, 6));
+ChessboardRig calibrateChessboardRig(const std::string& dataDir = sampleDataDir(),
+                                     Size patternSize = Size(9, 6));
 
 /** @brief One F for a stereo rig from the chessboard corners of all its pairs together: the
 normalized eight-point algorithm (cv::findFundamentalMat, FM_8POINT) on all corners, then a few
 iterations of Sampson-weighted eight-point reweighting with rank 2 enforced, keeping the iterate
 of smallest RMS Sampson distance (the eight-point solution minimises an algebraic error, which
 weights the corners unevenly). Empty when there are fewer than 8 corners. */
-CV_EXPORTS Mat fundamentalFromChessboards(const std::vector<ChessboardPair>& pairs);
+Mat fundamentalFromChessboards(const std::vector<ChessboardPair>& pairs);
 
 /** RMS of the symmetric epipolar distance, sqrt((d(x2, F x1)^2 + d(x1, F^T x2)^2) / 2) per point
     pair, over all pairs; infinity for an empty F. */
-CV_EXPORTS double rmsSymmetricEpipolarDistance(const Mat& F, const std::vector<Point2f>& points1,
-                                               const std::vector<Point2f>& points2);
+double rmsSymmetricEpipolarDistance(const Mat& F, const std::vector<Point2f>& points1,
+                                    const std::vector<Point2f>& points2);
 
 /** @brief Labels correspondences by their Sampson distance to a known F and sets c.F: inlier when
 below @p threshold, with label 2 (degenerate) when keypoints1's point lies inside the polygon
 @p degenerateRegion1 (image 1 coordinates; empty: none is degenerate), outlier otherwise.
 Only the distance to the epipolar lines is checked, so a wrong match that happens to lie along its
 epipolar line is labelled inlier; none is ambiguous. */
-CV_EXPORTS LabelCounts labelByEpipolarDistance(TwoViewCase& c, const Mat& F, double threshold,
-                                               const std::vector<Point2f>& degenerateRegion1);
+LabelCounts labelByEpipolarDistance(TwoViewCase& c, const Mat& F, double threshold,
+                                    const std::vector<Point2f>& degenerateRegion1);
 
 /** @brief A real case from pair @p index of a chessboard rig: SIFT matches (matchImages) of the two
 images undistorted with the rig's calibration, labelled by labelByEpipolarDistance with the rig's F
 and @p threshold, degenerate (label 2) inside the convex hull of the pair's corners in image 1 (the
 board plane). Keypoints are in the undistorted images. */
-CV_EXPORTS TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold = 1.5);
+TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold = 1.5);
 
 /** @brief A pair of unrelated images: SIFT matches (matchImageFiles), every one labelled outlier, no F.
 The right answer of an estimator is no model at all. */
-CV_EXPORTS TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2,
-                                         double scale1 = 1, double scale2 = 1);
+TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2, double scale1 = 1,
+                              double scale2 = 1);
 
-//! @}
 }  // namespace beem
 }  // namespace cv
 
-#endif  // OPENCV_BEEM_REAL_SCENES_HPP
+#endif  // BEEM_EVAL_REAL_SCENES_HPP

@@ -1,11 +1,14 @@
 // This file is part of the beem module. See README.md at the top of the repository.
+#include "beem_eval/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <limits>
 #include <numeric>
+#include <opencv2/beem.hpp>
 #include <opencv2/calib3d.hpp>
 #include <ostream>
-
-#include "precomp.hpp"
 
 namespace cv {
 namespace beem {
@@ -23,6 +26,31 @@ double median(std::vector<double> v) {
     return v[m];
 }
 }  // namespace
+
+bool isSuccess(const TwoViewCase& c, InputArray mask) {
+    if (c.labels.empty()) CV_Error(Error::StsBadArg, "isSuccess: the case has no labels");
+    const Mat m = mask.getMat();
+    if (m.total() != c.labels.size() || m.channels() != 1)
+        CV_Error(Error::StsUnmatchedSizes,
+                 format("isSuccess: mask has %zu elements (%d channels), the case %zu labels", m.total(),
+                        m.channels(), c.labels.size()));
+    Mat accepted;
+    compare(m.reshape(1, 1), 0, accepted, CMP_NE);
+
+    // Integer counts keep the 75% / 50% boundaries exact.
+    int inliers = 0, acceptedInliers = 0, outside = 0, acceptedOutside = 0;
+    for (size_t i = 0; i < c.labels.size(); i++) {
+        if (c.labels[i] == LABEL_OUTLIER) continue;
+        const bool a = accepted.at<uchar>((int)i) != 0;
+        inliers++;
+        acceptedInliers += a;
+        if (c.labels[i] == LABEL_INLIER) {
+            outside++;
+            acceptedOutside += a;
+        }
+    }
+    return 4 * acceptedInliers >= 3 * inliers && 2 * acceptedOutside >= outside;
+}
 
 std::string methodName(int method) {
     CV_Assert(method >= 0 && method < METHOD_COUNT);

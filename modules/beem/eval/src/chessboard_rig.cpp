@@ -2,13 +2,16 @@
 //
 // Real dominant-plane cases from a calibrated-by-chessboard stereo rig: the rig's F from the corners
 // of all its pairs, and SIFT matches of one pair labelled by their epipolar distance to it.
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
+#include <opencv2/beem.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "precomp.hpp"
+#include "beem_eval/real_scenes.hpp"
 
 namespace cv {
 namespace beem {

@@ -1,0 +1,50 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+//
+// The evaluation kit (beem_eval_kit; not installed, not part of opencv2/beem.hpp): synthetic
+// two-view scenes after the paper's Table I, with their labels and true F.
+#ifndef BEEM_EVAL_SYNTHETIC_SCENE_HPP
+#define BEEM_EVAL_SYNTHETIC_SCENE_HPP
+
+#include <opencv2/beem/two_view_case.hpp>
+#include <opencv2/core.hpp>
+
+namespace cv {
+namespace beem {
+
+/** @brief Kinds of synthetic scene, after the paper's Table I. */
+enum SceneKind {
+    SCENE_GENERAL = 0,         //!< no degeneracy: inliers spread over a 3-D volume
+    SCENE_DOMINANT_PLANE = 1,  //!< a share of the inliers lie on one plane
+    SCENE_SMALL_REGION = 2,    //!< a share of the inliers lie in one small image region
+    SCENE_SEVERAL_REGIONS = 3  //!< a share of the inliers lie in three small image regions
+};
+
+/** @brief Parameters of makeSyntheticScene; every field says its default. */
+struct SyntheticSceneParams {
+    int numCorrespondences = 300;     //!< N, inliers and outliers together
+    double inlierRate = 0.2;          //!< fraction of inliers
+    double degenerateShare = 0.7;     //!< fraction of the inliers in the degenerate configuration
+    int kind = SCENE_DOMINANT_PLANE;  //!< a SceneKind
+    Size imageSize = Size(640, 480);  //!< both images
+    double focalLength = 600;         //!< px, both cameras
+    double positionNoise = 0.3;       //!< px, std. dev. of the keypoint location noise in each view
+    double scaleNoise = 0.05;         //!< relative std. dev. of the keypoint size noise
+    double angleNoise = 3;            //!< degrees, std. dev. of the keypoint angle noise
+    double inlierRatioScale = 1;      //!< > 1 shifts the inlier ratios up, as a blurred, noisy pair does
+    uint64 seed = 1;                  //!< random seed; same seed, same scene
+};
+
+/** @brief A synthetic two-view scene of SIFT-like correspondences.
+
+Two calibrated cameras look at 3-D points; each inlier's second-view keypoint size and angle come
+from the local image transformation of its surface patch (the Jacobian of the patch's homography),
+plus noise. Outliers have random positions, sizes and angles. Ratios are drawn from inlier and
+outlier distributions shaped like real SIFT ratios but independent of the shipped prior samples.
+Labels and the true F are filled in.
+*/
+TwoViewCase makeSyntheticScene(const SyntheticSceneParams& params);
+
+}  // namespace beem
+}  // namespace cv
+
+#endif  // BEEM_EVAL_SYNTHETIC_SCENE_HPP
