@@ -38,29 +38,38 @@ public:
 
 }  // namespace
 
-void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem) {
-    ASSERT_EQ((int)usable.ratios.size(), beem.mask.rows);
-    ASSERT_EQ(CV_8UC1, beem.mask.type());
-    if (beem.F.empty()) {
-        EXPECT_EQ(0, countNonZero(beem.mask)) << "a mask without a model";
+void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, double threshold,
+                          double ratioThreshold) {
+    ASSERT_EQ((int)c.ratios.size(), mask.rows);
+    ASSERT_EQ(CV_8UC1, mask.type());
+    if (F.empty()) {
+        EXPECT_EQ(0, countNonZero(mask)) << "a mask without a model";
         return;
     }
-    ASSERT_EQ(Size(3, 3), beem.F.size());
-    ASSERT_EQ(CV_64FC1, beem.F.type());
+    ASSERT_EQ(Size(3, 3), F.size());
+    ASSERT_EQ(CV_64FC1, F.type());
     Mat w;
-    SVD::compute(beem.F, w);
+    SVD::compute(F, w);
     EXPECT_LT(w.at<double>(2), 1e-9 * w.at<double>(0)) << "F is not of rank 2: singular values " << w.t();
-    const Matx33d F(beem.F);
-    int outside = 0;
-    for (int i = 0; i < beem.mask.rows; i++) {
-        if (!beem.mask.at<uchar>(i)) continue;
-        EXPECT_LE(usable.ratios[i], 0.8f) << i;
-        const double d =
-            sampsonDistance(F, Point2d(usable.keypoints1[i].pt), Point2d(usable.keypoints2[i].pt));
-        if (d > kAccuracyThreshold + 1e-9 && outside++ < 5)
-            ADD_FAILURE() << "reported inlier " << i << " is " << d << " px from F";
+    // The mask is the consensus set of F: every usable correspondence whose centre is within the
+    // threshold, and no other.
+    const Matx33d Fm(F);
+    int outside = 0, missed = 0;
+    for (int i = 0; i < mask.rows; i++) {
+        const bool masked = mask.at<uchar>(i) != 0;
+        const bool usable = c.ratios[i] <= ratioThreshold;
+        const double d = sampsonDistance(Fm, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt));
+        if (masked && (!usable || d > threshold + 1e-9) && outside++ < 5)
+            ADD_FAILURE() << "reported inlier " << i << " is " << d << " px from F, ratio " << c.ratios[i];
+        if (!masked && usable && d < threshold - 1e-9 && missed++ < 5)
+            ADD_FAILURE() << "usable correspondence " << i << " is " << d << " px from F, not in the mask";
     }
-    EXPECT_EQ(0, outside) << "reported inliers beyond the threshold";
+    EXPECT_EQ(0, outside) << "reported inliers beyond the threshold or above the ratio threshold";
+    EXPECT_EQ(0, missed) << "usable correspondences within the threshold left out of the mask";
+}
+
+void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem) {
+    expectValidBeemModel(usable, beem.F, beem.mask, kAccuracyThreshold, 0.8);
 }
 
 std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed) {

@@ -23,8 +23,14 @@ EvaluationTable& accuracyTable();
     @return the runs, indexed by EvaluatedMethod. */
 std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed);
 
-/** When BEEM returns a model: F is 3x3 CV_64F of rank 2 and every correspondence in its mask has its
-    centre within the threshold (Sampson distance) and a ratio the estimator may use. */
+/** A result of findFundamentalMatBEEM on @p c: without a model the mask is empty of inliers; with
+    one, F is 3x3 CV_64F of rank 2 and its mask holds exactly the usable correspondences (ratio <=
+    @p ratioThreshold) whose centre is within @p threshold of F (Sampson distance), up to 1e-9 px
+    either way. */
+void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, double threshold,
+                          double ratioThreshold = 0.8);
+
+/** expectValidBeemModel of BEEM's run in runAllMethods (threshold kAccuracyThreshold). */
 void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem);
 
 /** BEEM's success rate on @p sceneSet is not below the best USAC flag's by more than @p points. */

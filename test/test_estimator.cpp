@@ -15,25 +15,6 @@ TwoViewCase scene(int kind, double inlierRate, double degenerateShare, int n, ui
     return makeSyntheticScene(p);
 }
 
-void expectValidModel(const Mat& F, const Mat& mask, const TwoViewCase& c, double threshold) {
-    ASSERT_EQ(3, F.rows);
-    ASSERT_EQ(3, F.cols);
-    ASSERT_EQ(CV_64F, F.type());
-    ASSERT_EQ((int)c.ratios.size(), mask.rows);
-    ASSERT_EQ(CV_8U, mask.type());
-    Mat w;
-    SVD::compute(F, w);
-    EXPECT_LT(w.at<double>(2), 1e-9 * w.at<double>(0)) << "rank 2";
-    const Matx33d Fm(F);
-    for (int i = 0; i < mask.rows; i++) {
-        if (!mask.at<uchar>(i)) continue;
-        EXPECT_LE(c.ratios[i], 0.8f);
-        EXPECT_LE(sampsonDistance(Fm, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt)),
-                  threshold + 1e-9)
-            << "reported inlier " << i;
-    }
-}
-
 TEST(BEEM_Estimator, dominant_plane_low_inlier_rate) {
     int successes = 0;
     const int runs = 10;
@@ -45,11 +26,14 @@ TEST(BEEM_Estimator, dominant_plane_low_inlier_rate) {
         Mat mask;
         Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
         ASSERT_FALSE(F.empty()) << "seed " << s;
-        expectValidModel(F, mask, c, params.threshold);
+        expectValidBeemModel(c, F, mask, params.threshold);
         successes += isSuccess(c, mask);
         EXPECT_EQ(report.inliers, countNonZero(mask));
         EXPECT_EQ(BEEMReport::STOP_CONVERGED, report.stopReason);
-        EXPECT_LT(report.iterations, 2000) << "samples of the order of the outliers";
+        // Section V: the total is in practice slightly higher than the number of outliers, the
+        // final |C| - |S_best| samples after a few global ones (and exploitation's inner samples).
+        const int outliers = report.usedCorrespondences - report.bestSupport;
+        EXPECT_LT(report.iterations, 2 * outliers) << "seed " << s << ", |C| - |S_best| = " << outliers;
     }
     EXPECT_GE(successes, 9);
 }
@@ -63,7 +47,7 @@ TEST(BEEM_Estimator, small_region_low_inlier_rate) {
         Mat mask;
         Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
         ASSERT_FALSE(F.empty()) << "seed " << s;
-        expectValidModel(F, mask, c, params.threshold);
+        expectValidBeemModel(c, F, mask, params.threshold);
         successes += isSuccess(c, mask);
     }
     EXPECT_GE(successes, 9);
@@ -172,6 +156,53 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
     EXPECT_GE(successes, runs - 1);
 }
 
+TEST(BEEM_Estimator, learned_prior_needs_fewer_global_samples_than_a_flat_one) {
+    // With a flat prior (the same density for inliers and outliers) P_in is the same for every
+    // correspondence and global exploration samples uniformly; the learned prior weights the
+    // samples towards the inliers. A 2-SIFT sample is then all-inlier with probability
+    // (W_in / W)^2 instead of alpha^2 (W_in / W: the inliers' share of the summed P_in): the wait
+    // for the first all-inlier sample drops by gain = ((W_in / W) / alpha)^2. Local exploration
+    // below P_q = 1 shortens both searches' global phases (after P_q = 1 there are no global
+    // samples), so the measured factor is smaller than gain; "clearly fewer" is at least 2.
+    std::vector<float> in, out, all;
+    for (int s = 0; s < 4; s++) {
+        const TwoViewCase c = scene(SCENE_GENERAL, 0.5, 0.0, 1000, 700 + s);
+        for (size_t i = 0; i < c.ratios.size(); i++) (c.labels[i] ? in : out).push_back(c.ratios[i]);
+    }
+    all = in;
+    all.insert(all.end(), out.begin(), out.end());
+    BEEMParams learned, flat;
+    learned.ratioPrior = makePtr<RatioPrior>(in, out);
+    flat.ratioPrior = makePtr<RatioPrior>(all, all);
+    learned.adaptPrior = flat.adaptPrior = false;  // no fitted scale: the flat prior stays flat
+    int globalLearned = 0, globalFlat = 0;
+    double gain = 0;
+    const int runs = 20;
+    for (int s = 0; s < runs; s++) {
+        const TwoViewCase c =
+            usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.15, 0.7, 400, 720 + s));
+        const double alpha = labelledInlierRate(c);
+        double wIn = 0, w = 0;
+        for (size_t i = 0; i < c.ratios.size(); i++) {
+            const double p = learned.ratioPrior->inlierProbability(c.ratios[i], alpha, 1, 0.8);
+            w += p;
+            wIn += c.labels[i] ? p : 0;
+        }
+        gain += (wIn / w / alpha) * (wIn / w / alpha) / runs;
+        learned.randomSeed = flat.randomSeed = s;
+        BEEMReport a, b;
+        findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), learned, a);
+        findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), flat, b);
+        EXPECT_EQ(1.0, a.modelQuality) << "seed " << s;
+        EXPECT_EQ(1.0, b.modelQuality) << "seed " << s;
+        globalLearned += a.globalExplorations;
+        globalFlat += b.globalExplorations;
+    }
+    ASSERT_GT(gain, 4) << "the learned prior must separate the scenes' ratios for the test to tell";
+    EXPECT_LT(2 * globalLearned, globalFlat) << "global samples: learned prior " << globalLearned
+                                             << ", flat prior " << globalFlat << ", expected factor " << gain;
+}
+
 // One case estimated with a search option on and off (the same seed): what each found.
 struct OnAndOff {
     BEEMReport on, off;
@@ -186,6 +217,8 @@ OnAndOff estimateOnAndOff(const TwoViewCase& c, BEEMParams on, BEEMParams off, i
     b.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, b.mask, off, r.off);
     EXPECT_FALSE(a.F.empty());
     EXPECT_FALSE(b.F.empty());
+    expectValidBeemModel(c, a.F, a.mask, on.threshold);
+    expectValidBeemModel(c, b.F, b.mask, off.threshold);
     r.inliersOn = scoreRun(c, a).inliersFound;
     r.inliersOff = scoreRun(c, b).inliersFound;
     r.successOn = !a.F.empty() && isSuccess(c, a.mask);
@@ -291,26 +324,44 @@ TEST(BEEM_Estimator, paired_local_fits_change_nothing) {
     EXPECT_GT(exploitations, 24);   // and exploitations that make it draw pairs again
 }
 
+// The smallest best support whose P_om is 1 at |C| = n: from it on P_q = 1 whatever the number of
+// samples, and the search returns its model (when the refit keeps the eight-point minimum).
+int certainSupport(int n) {
+    const BEEMParams params;
+    const Ptr<OutlierSupportDistribution> pom = OutlierSupportDistribution::createDefault();
+    int s = 3;
+    while (s <= n && bestModelPom(*pom, s, n, params.outlierSupportLimit) < 1.0) s++;
+    return s;
+}
+
 TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
     // At N = 100 and 10% inliers the best support has 5 to 9 members, too few and too clustered for
     // an eight-point fit on their centres: a returned model must still keep most of them (a refit
-    // on the centres alone kept none on some seeds, and returned a model on only 3 of these 10).
-    int returned = 0;
+    // on the centres alone kept none on some seeds). Where the true F's own support reaches the
+    // support of P_om = 1 and the eight-point minimum, a model must be returned.
+    int returned = 0, reachable = 0;
     for (int s = 1; s <= 10; s++) {
         const TwoViewCase c = usableSubset(scene(SCENE_DOMINANT_PLANE, 0.1, 0.7, 100, s));
+        const BEEMParams params;
+        const int trueSupport =
+            SiftSupport(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset).count(Matx33d(c.F));
+        const bool certain = trueSupport >= std::max(8, certainSupport((int)c.ratios.size()));
+        reachable += certain;
         BEEMReport report;
         Mat mask;
-        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, BEEMParams(), report);
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
         if (F.empty()) {
+            EXPECT_FALSE(certain) << "seed " << s << ": the true F has " << trueSupport << " supporters";
             EXPECT_EQ(0, countNonZero(mask)) << "seed " << s;
             continue;
         }
         returned++;
-        expectValidModel(F, mask, c, BEEMParams().threshold);
+        expectValidBeemModel(c, F, mask, params.threshold);
         EXPECT_GE(report.inliers, 8) << "seed " << s;
         EXPECT_GE(report.inliers, 0.8 * report.bestSupport) << "seed " << s;
     }
-    EXPECT_GE(returned, 4);
+    EXPECT_GE(reachable, 3) << "too few scenes in which a model must be returned for the test to tell";
+    EXPECT_GE(returned, reachable);
 }
 
 // ---- bad input -------------------------------------------------------------------------------
