@@ -138,8 +138,21 @@ TEST(BEEM_Evaluation, run_method_withholds_ratios_above_the_threshold_from_every
         ASSERT_EQ(CV_8UC1, run.mask.type()) << methodName(m);
         ASSERT_FALSE(run.F.empty()) << methodName(m) << ": 50% inliers without degeneracy";
         EXPECT_EQ(Size(3, 3), run.F.size()) << methodName(m);
-        EXPECT_GE(run.milliseconds, 0) << methodName(m);
+        // The call itself is timed: no estimate over 200 correspondences takes no time at all.
+        EXPECT_GT(run.milliseconds, 0) << methodName(m);
         EXPECT_EQ(m == METHOD_BEEM, run.iterations >= 0) << methodName(m);
+        if (m == METHOD_BEEM) {  // the estimator with these settings, and its own count
+            BEEMParams params;
+            params.threshold = 1.5;
+            params.maxIterations = 2000;
+            params.randomSeed = 0;
+            BEEMReport report;
+            Mat mask;
+            const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+            EXPECT_EQ(0, cvtest::norm(F, run.F, NORM_INF));
+            EXPECT_EQ(0, cvtest::norm(mask, run.mask, NORM_INF));
+            EXPECT_EQ(report.iterations, run.iterations);
+        }
         int accepted = 0;
         for (int i = 0; i < 200; i++) {
             if (!run.mask.at<uchar>(i)) continue;

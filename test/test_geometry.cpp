@@ -341,7 +341,19 @@ TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
                         a = in[k];
                 }
                 ASSERT_GE(a, 0);
-                EXPECT_TRUE(isSiftConsistent(F, c.keypoints1[a], c.keypoints2[a], threshold, 2.625));
+                // The hypothesis is Section IV's: the eight points built here from size and angle
+                // alone (l = 2.625 size at theta, theta + 120 and theta + 240 degrees) are on it.
+                const int b = in[in.size() - 1 - (std::find(in.begin(), in.end(), a) - in.begin())];
+                for (int k : {a, b})
+                    for (int j = 0; j < 4; j++) {
+                        const KeyPoint &k1 = c.keypoints1[k], &k2 = c.keypoints2[k];
+                        const double l1 = j ? 2.625 * k1.size : 0, l2 = j ? 2.625 * k2.size : 0;
+                        const double t1 = (k1.angle + 120.0 * j) * CV_PI / 180;
+                        const double t2 = (k2.angle + 120.0 * j) * CV_PI / 180;
+                        const Point2d x1(k1.pt.x + l1 * std::cos(t1), k1.pt.y + l1 * std::sin(t1));
+                        const Point2d x2(k2.pt.x + l2 * std::cos(t2), k2.pt.y + l2 * std::sin(t2));
+                        EXPECT_LT(sampsonDistance(F, x1, x2), 1e-6) << "keypoint " << k << ", point " << j;
+                    }
             } else if (trial >= 5) {  // the true F, perturbed: supports between all and none
                 for (int k = 0; k < 9; k++) F.val[k] *= 1 + rng.gaussian(3e-5 * (trial - 4) * (trial - 4));
             }
