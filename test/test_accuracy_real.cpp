@@ -36,6 +36,42 @@ TEST(BEEM_Accuracy_Real, aloe_recall_of_ground_truth_inliers) {
     expectBeemNotBehindUsac(name);
 }
 
+// Per method, the RMS symmetric epipolar distance of its F on each rig pair's corners, for seeds
+// 0..2 (runs: pair x seed): computed once, the runs added to the table once.
+struct CornerErrors {
+    std::string sceneSet;
+    std::vector<std::vector<double>> perMethod;
+};
+
+const CornerErrors& chessboardCornerErrors() {
+    static const CornerErrors errors = [] {
+        const ChessboardRig& rig = chessboardRig();
+        std::vector<TwoViewCase> cases;
+        for (size_t k = 0; k < rig.pairs.size(); k++)
+            cases.push_back(usableSubset(makeChessboardCase(rig, k)));
+        CornerErrors e;
+        e.sceneSet =
+            format("chessboard rig, %zu pairs, undistorted (%s)", cases.size(), usableSummary(cases).c_str());
+        e.perMethod.resize(METHOD_COUNT);
+        for (size_t k = 0; k < cases.size(); k++) {
+            saveCaseIfRequested(e.sceneSet, (int)k, cases[k]);
+            for (int seed = 0; seed < 3; seed++) {
+                const std::vector<MethodRun> runs = runAllMethods(e.sceneSet, cases[k], seed);
+                for (int m = 0; m < METHOD_COUNT; m++)
+                    e.perMethod[m].push_back(rmsSymmetricEpipolarDistance(runs[m].F, rig.pairs[k].corners1,
+                                                                          rig.pairs[k].corners2));
+            }
+        }
+        return e;
+    }();
+    return errors;
+}
+
+// Runs whose F is within 1.5 px RMS symmetric epipolar distance of the pair's corners.
+int goodRuns(const std::vector<double>& errors) {
+    return (int)std::count_if(errors.begin(), errors.end(), [](double x) { return x < 1.5; });
+}
+
 TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
     const ChessboardRig& rig = chessboardRig();
     // The ground truth: each camera's calibration and the one F of the rig fit the corners.
@@ -50,44 +86,44 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
     ASSERT_LT(rigError, 0.5) << "the rig's F does not fit its own corners";
     ASSERT_GE(rig.pairs.size(), 10u);
 
-    std::vector<TwoViewCase> cases;
-    for (size_t k = 0; k < rig.pairs.size(); k++) cases.push_back(usableSubset(makeChessboardCase(rig, k)));
-    const std::string name =
-        format("chessboard rig, %zu pairs, undistorted (%s)", cases.size(), usableSummary(cases).c_str());
-
-    // RMS symmetric epipolar distance on each pair's corners, per method, seeds 0..2.
-    const int seeds = 3;
-    std::vector<std::vector<double>> cornerError(METHOD_COUNT);
-    int beemGood = 0, beemRuns = 0;
-    for (size_t k = 0; k < cases.size(); k++) {
-        saveCaseIfRequested(name, (int)k, cases[k]);
-        for (int seed = 0; seed < seeds; seed++) {
-            const std::vector<MethodRun> runs = runAllMethods(name, cases[k], seed);
-            for (int m = 0; m < METHOD_COUNT; m++)
-                cornerError[m].push_back(
-                    rmsSymmetricEpipolarDistance(runs[m].F, rig.pairs[k].corners1, rig.pairs[k].corners2));
-            beemGood += cornerError[METHOD_BEEM].back() < 1.5;
-            beemRuns++;
-        }
-    }
-
+    const CornerErrors& errors = chessboardCornerErrors();
     std::cout << "Chessboard rig: calibration RMS " << rig.reprojectionError1 << " / "
               << rig.reprojectionError2 << " px, rig F on all corners " << rigError
               << " px. Runs (pair x seed) whose F is within 1.5 px "
               << "RMS symmetric epipolar distance of the pair's corners:\n";
     for (int m = 0; m < METHOD_COUNT; m++) {
-        const auto& e = cornerError[m];
-        std::vector<double> sorted = e;
+        std::vector<double> sorted = errors.perMethod[m];
         std::sort(sorted.begin(), sorted.end());
         std::cout << "  " << std::setw(14) << std::left << methodName(m) << std::right
-                  << std::count_if(e.begin(), e.end(), [](double x) { return x < 1.5; }) << " / " << e.size()
-                  << ", median " << sorted[sorted.size() / 2] << " px\n";
+                  << goodRuns(errors.perMethod[m]) << " / " << sorted.size() << ", median "
+                  << sorted[sorted.size() / 2] << " px\n";
     }
     // Most runs: on a few pairs the SIFT matches are mostly on the desk or keyboard (a plane with
     // repeated texture) and every method's F is off on the board.
+    const int beemGood = goodRuns(errors.perMethod[METHOD_BEEM]);
+    const int beemRuns = (int)errors.perMethod[METHOD_BEEM].size();
     EXPECT_GE(3 * beemGood, 2 * beemRuns)
         << "BEEM's F is within 1.5 px on " << beemGood << " of " << beemRuns;
-    expectBeemNotBehindUsac(name);
+    expectBeemNotBehindUsac(errors.sceneSet);
+}
+
+// The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
+// no fewer runs than the best USAC flag's. Not met yet (measured: BEEM 30 of 39, USAC_DEFAULT 33,
+// USAC_ACCURATE, USAC_MAGSAC and USAC_FAST 30), hence disabled; run it with
+// --gtest_also_run_disabled_tests.
+TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
+    const CornerErrors& errors = chessboardCornerErrors();
+    const int beemGood = goodRuns(errors.perMethod[METHOD_BEEM]);
+    const int runs = (int)errors.perMethod[METHOD_BEEM].size();
+    int bestUsac = 0, bestUsacMethod = METHOD_USAC_DEFAULT;
+    for (int m = METHOD_USAC_DEFAULT; m <= METHOD_USAC_FAST; m++)
+        if (goodRuns(errors.perMethod[m]) > bestUsac) {
+            bestUsac = goodRuns(errors.perMethod[m]);
+            bestUsacMethod = m;
+        }
+    EXPECT_GE(100 * beemGood, 95 * runs) << "BEEM's F is within 1.5 px on " << beemGood << " of " << runs;
+    EXPECT_GE(beemGood, bestUsac) << "BEEM " << beemGood << ", " << methodName(bestUsacMethod) << " "
+                                  << bestUsac << " of " << runs;
 }
 
 // Every match of two unrelated images is wrong: the right answer is no model. Returns the number
@@ -114,9 +150,11 @@ TEST(BEEM_Accuracy_Real, unrelated_pair_gives_no_model) {
 }
 
 TEST(BEEM_Accuracy_Real, unrelated_pair_with_more_chance_matches) {
-    // With about 120 usable matches a chance support of 8 is above BEEMParams::outlierSupportLimit
-    // (3.5% of |C|), so P_q reaches 1 on a chance model; its final mask then holds fewer than the
-    // eight inliers a returned model needs. Both directions, which differ in their matches.
+    // With about 120 usable matches P_q = 1 needs a best support of about 14 (P_om = 1 once a
+    // model at BEEMParams::outlierSupportLimit, 3.5% of |C|, would have fewer chance supporters
+    // but for a 1/1000 chance), against about 4 for a model at that rate: chance models on this
+    // pair's repeated texture must stay below it, or their final mask below the eight inliers a
+    // returned model needs. Both directions, which differ in their matches.
     std::string name;
     const int seeds = 10;
     EXPECT_EQ(0, modelsOnUnrelatedPair("graf1.png", "left01.jpg", 1, seeds, name)) << name;
