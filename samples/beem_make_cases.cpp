@@ -21,7 +21,8 @@ using namespace cv::beem;
 
 namespace {
 
-const char* const kKinds[] = {"general", "dominant_plane", "small_region", "several_regions"};
+const char* const kKinds[] = {"general", "dominant_plane", "small_region", "several_regions",
+                              "repeated_structure"};
 
 int kindFromName(const std::string& name) {
     for (int k = 0; k < 4; k++)
@@ -47,7 +48,9 @@ void writeSynthetic(const CommandLineParser& parser, const std::string& out) {
     SyntheticSceneParams p;
     p.kind = kindFromName(parser.get<std::string>("kind"));
     if (p.kind < 0)
-        CV_Error(Error::StsBadArg, "--kind must be general, dominant_plane, small_region or several_regions");
+        CV_Error(
+            Error::StsBadArg,
+            "--kind must be general, dominant_plane, small_region, several_regions or repeated_structure");
     p.numCorrespondences = parser.get<int>("n");
     // CommandLineParser reads "-n 300" as an empty -n; a case with no correspondences is of no use.
     if (p.numCorrespondences < 1) CV_Error(Error::StsBadArg, "-n must be >= 1 (write it as -n=300)");
@@ -82,7 +85,8 @@ int main(int argc, char** argv) {
         "{@what | | synthetic, aloe, chessboard, unrelated or all}"
         "{out | | output file (one case) or folder (chessboard, all, synthetic with --count > 1)}"
         "{data | | folder of the sample images (default: $BEEM_DATA_DIR or ~/.cache/beem/data)}"
-        "{kind | dominant_plane | synthetic: general, dominant_plane, small_region or several_regions}"
+        "{kind | dominant_plane | synthetic: general, dominant_plane, small_region, several_regions or "
+        "repeated_structure}"
         "{n | 300 | synthetic: number of correspondences N}"
         "{rate | 0.2 | synthetic: inlier rate of all N}"
         "{share | 0.7 | synthetic: share of the inliers in the degenerate configuration}"

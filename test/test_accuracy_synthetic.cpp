@@ -50,6 +50,10 @@ const SceneSet kSceneSets[] = {
     {"dominant plane", SCENE_DOMINANT_PLANE, 3000, 0.08, 0.155, 0.9, 0.9, 5, 8000, true},
     // Many correspondences, easy: usable 30-60% inliers, no degeneracy.
     {"no degeneracy", SCENE_GENERAL, 3000, 0.17, 0.41, 0, 0, 5, 9000, false},
+    // A facade: half to two thirds of the inliers on a plane of repeated texture, and wrong matches
+    // of that texture (half as many as the off-plane inliers) that pass the keypoint-shape test
+    // (usable 20-35% inliers; at the hard regime's 15-30% BEEM succeeded in 18 of 20 runs).
+    {"repeated structure", SCENE_REPEATED_STRUCTURE, 300, 0.1, 0.2, 0.5, 0.67, 20, 10000, false},
 };
 
 std::string percentRange(double a, double b) {

@@ -6,7 +6,8 @@
 namespace opencv_test {
 namespace {
 
-const int kAllKinds[] = {SCENE_GENERAL, SCENE_DOMINANT_PLANE, SCENE_SMALL_REGION, SCENE_SEVERAL_REGIONS};
+const int kAllKinds[] = {SCENE_GENERAL, SCENE_DOMINANT_PLANE, SCENE_SMALL_REGION, SCENE_SEVERAL_REGIONS,
+                         SCENE_REPEATED_STRUCTURE};
 
 SyntheticSceneParams sceneParams(int kind, uint64 seed, bool noise = true) {
     SyntheticSceneParams p;
@@ -196,6 +197,58 @@ TEST(BEEM_SyntheticScene, planeInliersFitOneHomography) {
     }
 }
 
+// The repeated-structure outliers: one period away from the plane's mapping, with its local shape,
+// so that they and the plane's inliers fit one wrong F, which the true F still outnumbers.
+TEST(BEEM_SyntheticScene, repeatedStructureOutliersFitOneWrongModel) {
+    for (uint64 seed = 1; seed <= 3; seed++) {
+        SCOPED_TRACE(cv::format("seed %d", (int)seed));
+        SyntheticSceneParams p = sceneParams(SCENE_REPEATED_STRUCTURE, seed, false);
+        p.inlierRate = 0.3;
+        p.degenerateShare = 0.5;
+        const TwoViewCase c = makeSyntheticScene(p);
+        const std::vector<Point2f> plane1 = pointsWithLabel(c.keypoints1, c.labels, LABEL_DEGENERATE_INLIER);
+        const std::vector<Point2f> plane2 = pointsWithLabel(c.keypoints2, c.labels, LABEL_DEGENERATE_INLIER);
+        const Matx33d H = Matx33d(findHomography(plane1, plane2, 0));
+
+        // Each outlier's offset from the plane's mapping; the repeated ones share one, the period.
+        std::vector<int> outliers;
+        std::vector<Point2d> offsets;
+        for (size_t i = 0; i < c.labels.size(); i++) {
+            if (c.labels[i] != LABEL_OUTLIER) continue;
+            const Vec3d h = H * Vec3d(c.keypoints1[i].pt.x, c.keypoints1[i].pt.y, 1);
+            outliers.push_back((int)i);
+            offsets.push_back(Point2d(c.keypoints2[i].pt) - Point2d(h[0] / h[2], h[1] / h[2]));
+        }
+        size_t best = 0, bestCount = 0;
+        for (size_t a = 0; a < offsets.size(); a++) {
+            size_t count = 0;
+            for (size_t b = 0; b < offsets.size(); b++) count += cv::norm(offsets[a] - offsets[b]) < 0.5;
+            if (count > bestCount) {
+                best = a;
+                bestCount = count;
+            }
+        }
+        const Point2d period = offsets[best];
+        const int offPlane = countLabel(c, LABEL_INLIER);
+        EXPECT_EQ((size_t)std::min((int)outliers.size(), offPlane / 2), bestCount) << "period " << period;
+        EXPECT_GE(cv::norm(period), 40 - 0.5);
+        EXPECT_LE(cv::norm(period), 80 + 0.5);
+
+        // The wrong F: the plane's homography with the epipole at infinity along the period.
+        const Matx33d ex(0, 0, period.y, 0, 0, -period.x, -period.y, period.x, 0);
+        const Matx33d wrong = ex * H;
+        const SiftSupport support(c.keypoints1, c.keypoints2, 0.5, 2.625);
+        int repeatedConsistent = 0;
+        for (size_t k = 0; k < outliers.size(); k++)
+            if (cv::norm(offsets[k] - period) < 0.5)
+                repeatedConsistent +=
+                    isSiftConsistent(wrong, c.keypoints1[outliers[k]], c.keypoints2[outliers[k]], 0.5, 2.625);
+        EXPECT_GE(repeatedConsistent, 0.95 * bestCount) << "the keypoint shapes follow the plane's mapping";
+        EXPECT_GE(support.count(wrong), 0.95 * (plane1.size() + bestCount));
+        EXPECT_GT(support.count(Matx33d(c.F)), support.count(wrong)) << "the true F has the largest support";
+    }
+}
+
 TEST(BEEM_SyntheticScene, smallRegionInliersShareOneWindow) {
     for (uint64 seed = 1; seed <= 3; seed++) {
         SCOPED_TRACE(cv::format("seed %d", (int)seed));
@@ -339,7 +392,7 @@ TEST(BEEM_SyntheticScene, rejectsBadParameters) {
         [](SyntheticSceneParams& p) { p.inlierRate = 1.5; },
         [](SyntheticSceneParams& p) { p.inlierRate = std::numeric_limits<double>::quiet_NaN(); },
         [](SyntheticSceneParams& p) { p.degenerateShare = -0.1; },
-        [](SyntheticSceneParams& p) { p.kind = 4; },
+        [](SyntheticSceneParams& p) { p.kind = SCENE_REPEATED_STRUCTURE + 1; },
         [](SyntheticSceneParams& p) { p.imageSize = Size(100, 80); },
         [](SyntheticSceneParams& p) { p.focalLength = 0; },
         [](SyntheticSceneParams& p) { p.focalLength = 150; },  // a fish-eye field of view

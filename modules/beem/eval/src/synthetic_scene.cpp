@@ -89,8 +89,10 @@ const char* kindName(int kind) {
             return "dominant_plane";
         case SCENE_SMALL_REGION:
             return "small_region";
-        default:
+        case SCENE_SEVERAL_REGIONS:
             return "several_regions";
+        default:
+            return "repeated_structure";
     }
 }
 
@@ -101,7 +103,7 @@ void checkParams(const SyntheticSceneParams& p) {
         CV_Error(Error::StsOutOfRange, "makeSyntheticScene: inlierRate must be in [0, 1]");
     if (!(p.degenerateShare >= 0 && p.degenerateShare <= 1))
         CV_Error(Error::StsOutOfRange, "makeSyntheticScene: degenerateShare must be in [0, 1]");
-    if (p.kind < SCENE_GENERAL || p.kind > SCENE_SEVERAL_REGIONS)
+    if (p.kind < SCENE_GENERAL || p.kind > SCENE_REPEATED_STRUCTURE)
         CV_Error(Error::StsOutOfRange, format("makeSyntheticScene: unknown kind %d", p.kind));
     if (p.imageSize.width < 8 * kMargin || p.imageSize.height < 8 * kMargin)
         CV_Error(Error::StsOutOfRange, "makeSyntheticScene: imageSize must be at least 240x240");
@@ -137,6 +139,7 @@ public:
         c.keypoints2.reserve(n);
         switch (p_.kind) {
             case SCENE_DOMINANT_PLANE:
+            case SCENE_REPEATED_STRUCTURE:
                 makePlaneScene(inliers, degenerate, c);
                 break;
             case SCENE_SMALL_REGION:
@@ -149,11 +152,11 @@ public:
                 makeRegionScene(inliers, 0, 0, c);
                 break;
         }
-        for (int i = 0; i < inliers; i++) {
-            const double r = betaVariate(rng_, 4.0, 4.7) * p_.inlierRatioScale;
-            c.ratios.push_back((float)std::min(0.999, std::max(0.01, r)));
-        }
-        for (int i = inliers; i < n; i++) {
+        for (int i = 0; i < inliers; i++) c.ratios.push_back(inlierRatio());
+        const int repeated =
+            p_.kind == SCENE_REPEATED_STRUCTURE ? std::min(n - inliers, (inliers - degenerate) / 2) : 0;
+        if (repeated > 0) addRepeatedStructureOutliers(repeated, c);
+        for (int i = inliers + repeated; i < n; i++) {
             addOutlier(c);
             c.labels.push_back(LABEL_OUTLIER);
             c.ratios.push_back((float)std::min(0.999, std::max(0.01, betaVariate(rng_, 12.0, 3.0))));
@@ -192,6 +195,11 @@ private:
         axis *= rng_.uniform(5.0, 15.0) * turn * CV_PI / 180 / norm(axis);
         Rodrigues(axis, R_);
         t_ = -(R_ * C2_);
+    }
+
+    float inlierRatio() {
+        const double r = betaVariate(rng_, 4.0, 4.7) * p_.inlierRatioScale;
+        return (float)std::min(0.999, std::max(0.01, r));
     }
 
     bool inImage(const Point2d& x) const {
@@ -311,6 +319,37 @@ private:
         CV_Error(Error::StsInternal, "makeSyntheticScene: cannot place an outlier off the epipolar lines");
     }
 
+    // Wrong matches of the plane's repeated texture: the true match of a plane point moved by one
+    // period in image 2, with the local mapping's size and angle, noise as an inlier's and an
+    // inlier's ratio (the copy the descriptor matched is as distinct as a right match would be).
+    void addRepeatedStructureOutliers(int count, TwoViewCase& c) {
+        const double length = rng_.uniform(40.0, 80.0), direction = rng_.uniform(0.0, 2 * CV_PI);
+        const Point2d period(length * std::cos(direction), length * std::sin(direction));
+        int attempts = 0;
+        for (int added = 0; added < count;) {
+            if (++attempts > kMaxAttempts)
+                CV_Error(Error::StsInternal,
+                         "makeSyntheticScene: cannot place the repeated-structure outliers");
+            const Point2d x1 = randomImagePoint();
+            const double Z = planeDepth(planeNormal_, planeDistance_, x1);
+            Point2d y1, y2;
+            Matx22d J;
+            if (Z <= 0 || !patchTransform(backproject(x1, Z), planeNormal_, y1, y2, J)) continue;
+            const Point2d shifted = y2 + period;
+            if (!inImage(shifted)) continue;
+            addInlier(y1, shifted, J, LABEL_OUTLIER, c);
+            // A shift along the epipolar line would make a right match (noise included).
+            if (sampsonDistance(F_, c.keypoints1.back().pt, c.keypoints2.back().pt) < kMinOutlierSampson) {
+                c.keypoints1.pop_back();
+                c.keypoints2.pop_back();
+                c.labels.pop_back();
+                continue;
+            }
+            c.ratios.push_back(inlierRatio());
+            added++;
+        }
+    }
+
     // Inliers spread over the image at random depths, outside the given windows.
     void addSpreadInliers(int count, const std::vector<Rect2d>& avoid, TwoViewCase& c) {
         int attempts = 0;
@@ -413,6 +452,8 @@ private:
             d = n.dot(P0);
             if (planeCoverage(n, d) >= 0.6) break;
         }
+        planeNormal_ = n;
+        planeDistance_ = d;
 
         int attempts = 0;
         for (int added = 0; added < degenerate;) {
@@ -454,6 +495,8 @@ private:
     RNG rng_;
     Matx33d K_, Kinv_, R_, F_;
     Vec3d t_, C2_;
+    Vec3d planeNormal_;  // the dominant plane n^T Y = d, once makePlaneScene has placed it
+    double planeDistance_ = 0;
 };
 
 }  // namespace

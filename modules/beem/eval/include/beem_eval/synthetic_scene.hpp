@@ -13,10 +13,18 @@ namespace beem {
 
 /** @brief Kinds of synthetic scene, after the paper's Table I. */
 enum SceneKind {
-    SCENE_GENERAL = 0,         //!< no degeneracy: inliers spread over a 3-D volume
-    SCENE_DOMINANT_PLANE = 1,  //!< a share of the inliers lie on one plane
-    SCENE_SMALL_REGION = 2,    //!< a share of the inliers lie in one small image region
-    SCENE_SEVERAL_REGIONS = 3  //!< a share of the inliers lie in three small image regions
+    SCENE_GENERAL = 0,          //!< no degeneracy: inliers spread over a 3-D volume
+    SCENE_DOMINANT_PLANE = 1,   //!< a share of the inliers lie on one plane
+    SCENE_SMALL_REGION = 2,     //!< a share of the inliers lie in one small image region
+    SCENE_SEVERAL_REGIONS = 3,  //!< a share of the inliers lie in three small image regions
+    /** A share of the inliers lie on a plane with a repeated texture (a facade), as in
+        SCENE_DOMINANT_PLANE, and some outliers are wrong matches of that texture: a plane point's
+        true match shifted in image 2 by one repetition period (a fixed vector of 40 to 80 px), with
+        the size and angle of the true local mapping and an inlier's ratio. The keypoint-shape test
+        cannot reject them, and with the plane's inliers they fit one wrong F (the epipole at
+        infinity along the period); there are half as many of them as inliers off the plane (as
+        many as there are outliers, if fewer), so that the true F keeps the largest support. */
+    SCENE_REPEATED_STRUCTURE = 4
 };
 
 /** @brief Parameters of makeSyntheticScene; every field says its default. */
