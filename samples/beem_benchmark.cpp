@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "beem_eval/evaluation.hpp"
+#include "beem_eval/real_scenes.hpp"
 #include "beem_eval/synthetic_scene.hpp"
 #include "benchmark_plot.hpp"
 
@@ -116,6 +117,28 @@ Scalar methodColor(int method) {
     return colors[method];
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// Runs of each method on real pairs: time, success (where labelled) and accepted matches.
+struct RealRow {
+    std::string name;
+    int usable = 0;
+    bool labelled = true;
+    std::map<int, std::vector<double>> times, accepted;
+    std::map<int, int> successes, runs;
+};
+
+// The stage times of BEEM's report, medians over the runs of one grid cell.
+struct ProfileRow {
+    int n = 0;
+    double rate = 0, share = 0;
+    std::vector<double> total, prior, points, search, refine;
+};
+
 struct Grid {
     std::vector<int> sizes, methods;
     std::vector<double> rates, shares;
@@ -140,6 +163,8 @@ int main(int argc, char** argv) {
         "{out-md | doc/benchmark.md | Markdown report}"
         "{out-png | doc/benchmark.png | plot}"
         "{out-csv | | optional CSV of every cell and method}"
+        "{real | true | also time the real pairs: aloe at 1/2 and full size, the chessboard rig, graf1/graf3}"
+        "{profile-sizes | 300,10000 | N of the per-stage profile of BEEM (empty: none)}"
         "{command | | the command to quote in the report (scripts/benchmark.sh passes its own)}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Times BEEM against OpenCV's USAC and RANSAC on synthetic scenes; writes a report, a plot.");
@@ -155,6 +180,8 @@ int main(int argc, char** argv) {
     const std::string outMd = parser.get<std::string>("out-md"), outPng = parser.get<std::string>("out-png");
     const std::string outCsv = parser.get<std::string>("out-csv");
     std::string command = parser.get<std::string>("command");
+    const bool withReal = parser.get<bool>("real");
+    const std::string profileSizes = parser.get<std::string>("profile-sizes");
     if (!parser.check()) {
         parser.printErrors();
         return 2;
@@ -213,6 +240,82 @@ int main(int argc, char** argv) {
                                  100 * table.successRate(cell, m));
                 std::fprintf(stderr, "\n");
             }
+
+    // ---- Real pairs: every method on the same matches, seeds 0..runs-1, interleaved.
+    std::vector<RealRow> realRows;
+    if (withReal) {
+        std::vector<std::pair<std::string, std::vector<beem::TwoViewCase>>> sets;
+        const std::string dir = beem::sampleDataDir();
+        sets.push_back({"aloe, 1/2 scale", {beem::makeAloeCase(dir, 0.5)}});
+        sets.push_back({"aloe, full size", {beem::makeAloeCase(dir, 1.0)}});
+        const beem::ChessboardRig rig = beem::calibrateChessboardRig(dir);
+        std::vector<beem::TwoViewCase> pairs;
+        for (size_t k = 0; k < rig.pairs.size(); k++) pairs.push_back(beem::makeChessboardCase(rig, k));
+        sets.push_back({format("chessboard rig, %d pairs", (int)pairs.size()), pairs});
+        beem::TwoViewCase graf = beem::matchImageFiles(dir + "/graf1.png", dir + "/graf3.png");
+        graf.labels.clear();  // a plane: F is not unique, no labels
+        sets.push_back({"graf1 / graf3 (one plane: F not unique)", {graf}});
+        for (const auto& set : sets) {
+            RealRow row;
+            row.name = set.first;
+            for (const beem::TwoViewCase& full : set.second) {
+                const beem::TwoViewCase c = beem::usableSubset(full, 0.8);
+                row.usable += (int)c.ratios.size();
+                row.labelled = row.labelled && !c.labels.empty();
+                for (int r = 0; r < runs; r++)
+                    for (size_t k = 0; k < grid.methods.size(); k++) {
+                        const int m = grid.methods[(k + (size_t)r) % grid.methods.size()];
+                        const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
+                        row.times[m].push_back(run.milliseconds);
+                        row.accepted[m].push_back(run.mask.empty() ? 0 : countNonZero(run.mask));
+                        row.runs[m]++;
+                        if (!c.labels.empty()) row.successes[m] += beem::scoreRun(c, run).success;
+                    }
+            }
+            row.usable /= (int)set.second.size();
+            std::fprintf(stderr, "%-40s", row.name.c_str());
+            for (int m : grid.methods)
+                std::fprintf(stderr, " %s %s ms", beem::methodName(m).c_str(),
+                             formatMs(median(row.times[m])).c_str());
+            std::fprintf(stderr, "\n");
+            realRows.push_back(row);
+        }
+    }
+
+    // ---- BEEM's stage times (BEEMReport), on the grid's rates and shares at the profile sizes.
+    std::vector<ProfileRow> profileRows;
+    for (int n : profileSizes.empty() ? std::vector<int>() : parseList<int>(profileSizes, "profile-sizes"))
+        for (double rate : grid.rates)
+            for (double share : grid.shares) {
+                ProfileRow row;
+                row.n = n;
+                row.rate = rate;
+                row.share = share;
+                for (int r = 0; r < runs; r++) {
+                    beem::SyntheticSceneParams p;
+                    p.numCorrespondences = n;
+                    p.inlierRate = rate;
+                    p.degenerateShare = share;
+                    p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
+                    p.seed = (uint64)r + 1;
+                    const beem::TwoViewCase c = beem::usableSubset(beem::makeSyntheticScene(p), 0.8);
+                    BEEMParams params;
+                    params.threshold = threshold;
+                    params.maxIterations = maxIters;
+                    params.randomSeed = r;
+                    BEEMReport report;
+                    Mat mask;
+                    const int64 t0 = getTickCount();
+                    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+                    row.total.push_back(1000.0 * (double)(getTickCount() - t0) / getTickFrequency());
+                    row.prior.push_back(report.priorTime);
+                    row.points.push_back(report.pointsTime);
+                    row.search.push_back(report.searchTime);
+                    row.refine.push_back(report.refineTime);
+                }
+                profileRows.push_back(row);
+            }
+
     const double wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
@@ -297,6 +400,55 @@ int main(int argc, char** argv) {
                 }
                 md << "\n";
             }
+
+    if (!realRows.empty()) {
+        md << "\n## Real pairs\n\nSIFT matches of the setup's images (`opencv-doc`), usable (ratio <= 0.8), "
+              "every method on "
+              "the same matches, seeds 0.."
+           << runs - 1
+           << ", interleaved. Median ms, (success rate where the pair is "
+              "labelled), mean accepted matches; the chessboard row pools its pairs' runs.\n\n| pair | "
+              "usable N |";
+        for (int m : grid.methods) md << " " << beem::methodName(m) << " |";
+        if (withRatio) md << " BEEM / USAC_DEFAULT |";
+        md << "\n| --- | ---: |";
+        for (size_t k = 0; k < grid.methods.size() + (withRatio ? 1 : 0); k++) md << " ---: |";
+        md << "\n";
+        for (const RealRow& row : realRows) {
+            md << "| " << row.name << " | " << row.usable << " |";
+            for (int m : grid.methods) {
+                double acc = 0;
+                for (double a : row.accepted.at(m)) acc += a;
+                acc /= std::max<size_t>(1, row.accepted.at(m).size());
+                md << " " << formatMs(median(row.times.at(m)));
+                if (row.labelled)
+                    md << " (" << std::lround(100.0 * row.successes.at(m) / std::max(1, row.runs.at(m)))
+                       << "%)";
+                md << ", " << std::lround(acc) << " |";
+            }
+            if (withRatio) {
+                char buf[32];
+                std::snprintf(buf, sizeof(buf), "%.2f",
+                              median(row.times.at(beem::METHOD_BEEM)) /
+                                  median(row.times.at(beem::METHOD_USAC_DEFAULT)));
+                md << " " << buf << " |";
+            }
+            md << "\n";
+        }
+    }
+    if (!profileRows.empty()) {
+        md << "\n## Where BEEM's time goes\n\nBEEMReport's stage times, median ms over the runs of each cell "
+              "(each column its own median): the inlier-rate fit and P_in (prior), the four points of every "
+              "keypoint (points), the search of Algorithm 1 with the scorer's set-up (search), the final "
+              "rank-2 refit (refine), and the whole call.\n\n"
+              "| N | inlier rate | deg. share | prior | points | search | refine | total |\n"
+              "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        for (const ProfileRow& row : profileRows)
+            md << "| " << row.n << " | " << row.rate << " | " << row.share << " | "
+               << formatMs(median(row.prior)) << " | " << formatMs(median(row.points)) << " | "
+               << formatMs(median(row.search)) << " | " << formatMs(median(row.refine)) << " | "
+               << formatMs(median(row.total)) << " |\n";
+    }
 
     // ---- Plot: time against inlier rate at one N, time against N at one inlier rate.
     const int plotN = nearest(grid.sizes, parser.get<double>("plot-n"), true);

@@ -18,6 +18,9 @@ const double kSprtLogA = 6.907755;  // log(1000)
 // scenes against fixed 0.5, fixed 0.65 and a rate learned from the first correspondences of each
 // test (Chum and Matas): at |C| = 150 0.65 was 2-6% slower than 0.5, at |C| = 6600 11% faster,
 // and the learned rate was slower than both.
+// The share of a hypothesis's support inside S_best from which it is taken for S_best's own model.
+const double kSameModelShare = 0.9;
+
 double sprtBadFraction(int n) {
     const double t = std::min(1.0, std::max(0.0, std::log10(n / 300.0)));
     return 0.5 + 0.15 * t;
@@ -49,6 +52,13 @@ void BEEMSearch::bestUpdated(const Model& best) {
     outside_.reset(outsideByProbability_, pin_);
 }
 
+double BEEMSearch::sharedWithBest(const std::vector<int>& support) const {
+    if (support.empty() || inBest_.empty()) return 0;
+    size_t shared = 0;
+    for (int i : support) shared += inBest_[i] != 0;
+    return (double)shared / (double)support.size();
+}
+
 int BEEMSearch::drawLocalSample(RNG& rng, int bestSize, double quality, std::vector<int>& sample) {
     const int k = std::min(bestSize / 2, params_.maxInnerSample - 1);
     sample.clear();
@@ -69,7 +79,7 @@ Model BEEMSearch::run(BEEMReport& report) {
     all_.reset(everyone, pin_);
 
     Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement,
-                              params_.exploitSetsOnce);
+                              params_.exploitSetsOnce, params_.exploitationRestartGain);
     BEEMTermination termination(n);
     Model best, candidate;
     std::vector<int> sample, members;
@@ -150,7 +160,12 @@ Model BEEMSearch::run(BEEMReport& report) {
         // The bar is the state's own best, not S_best: a local hypothesis a little smaller than a
         // degenerate S_best can hold the inliers off the degeneracy that exploitation then grows
         // (measured on the chessboard rig: 258 of 260 runs instead of 252 with S_best as the bar).
-        if (!candidate.support.empty() && candidate.support.size() > stateBest) {
+        // While a non-degenerate S_best is being confirmed, a hypothesis whose support lies almost
+        // wholly in S_best is S_best's own model found again: exploiting it would climb back to a
+        // set of nearly the same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a
+        // second run of 10 samples that ended 2 members from S_best).
+        const bool sameModel = confirming && sharedWithBest(candidate.support) >= kSameModelShare;
+        if (!candidate.support.empty() && candidate.support.size() > stateBest && !sameModel) {
             stateBest = candidate.support.size();
             report.exploitations++;
             exploitation.run(candidate, rng, report.iterations, params_.maxIterations);

@@ -30,6 +30,8 @@ private:
     // @p sample, and the one correspondence from outside it, which is returned: drawn by P_in while
     // P_q < 1, the next in decreasing P_in once P_q = 1.
     int drawLocalSample(RNG& rng, int bestSize, double quality, std::vector<int>& sample);
+    // The share of @p support that is in S_best.
+    double sharedWithBest(const std::vector<int>& support) const;
 
     const std::vector<SiftCorrespondence>& corr_;
     const std::vector<double>& pin_;

@@ -29,6 +29,10 @@ double sampsonCost(const std::vector<PointPair>& centres, const Eigen::Matrix3d&
     return cost;
 }
 
+// A support from which the centres alone give a well-posed fit, when it is not degenerate: eight
+// times the eight-point minimum.
+const size_t kWellPosedSupport = 64;
+
 Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
     const Eigen::Matrix3d R = closestRank2(F);
     return R / R.norm();
@@ -37,8 +41,8 @@ Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
 }  // namespace
 
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
-                      const std::vector<int>& support, double threshold, int iterations, Eigen::Matrix3d& F,
-                      std::vector<int>& inliers) {
+                      const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
+                      Eigen::Matrix3d& F, std::vector<int>& inliers) {
     const double thr2 = threshold * threshold;
     std::vector<PointPair> centres(corr.size());
     for (size_t i = 0; i < corr.size(); i++)
@@ -79,11 +83,16 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     };
     Eigen::Matrix3d fitted;
     if (support.size() >= 8 && fitOn(support, nullptr, fitted)) keepIfCheaper(fitted);
-    pts.clear();
-    for (int i : support)
-        for (int k = 0; k < 4; k++)
-            pts.emplace_back(corr[i].x1[k], corr[i].y1[k], corr[i].x2[k], corr[i].y2[k]);
-    if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
+    // The four points of each member pin down F where the centres alone cannot (a small or
+    // clustered support); a large support that spans the scene does not need them, and with four
+    // times the points that fit was a quarter of the refinement's cost at |C| = 8871.
+    if (!wellSpread || support.size() < kWellPosedSupport) {
+        pts.clear();
+        for (int i : support)
+            for (int k = 0; k < 4; k++)
+                pts.emplace_back(corr[i].x1[k], corr[i].y1[k], corr[i].x2[k], corr[i].y2[k]);
+        if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
+    }
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
         if (!fitOn(inliers, &F, fitted)) break;

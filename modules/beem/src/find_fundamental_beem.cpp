@@ -22,7 +22,8 @@ BEEMParams::BEEMParams()
       refineIterations(5),
       screenLocalHypotheses(true),
       exploitSetsOnce(true),
-      sweepIfDegenerate(true) {}
+      sweepIfDegenerate(true),
+      exploitationRestartGain(0.01) {}
 
 BEEMReport::BEEMReport()
     : iterations(0),
@@ -80,6 +81,10 @@ void checkParams(const BEEMParams& p) {
     if (!(p.minPriorInlierRate >= 0 && p.minPriorInlierRate < 1))
         CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: minPriorInlierRate = %g must be in [0, 1)",
                                          p.minPriorInlierRate));
+    if (!(p.exploitationRestartGain >= 0 && p.exploitationRestartGain < 1))
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: exploitationRestartGain = %g must be in [0, 1)",
+                   p.exploitationRestartGain));
     if (p.refineIterations < 0)
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: refineIterations = %d must be >= 0", p.refineIterations));
@@ -204,8 +209,8 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         // A model confirmed by fewer inliers than the eight-point minimum is not determined by its
         // support; at small |C| the fraction limit of P_om admits such chance models.
         if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
-            beem::detail::refineFinalModel(corr, best.F, best.support, params.threshold,
-                                           params.refineIterations, Fe, inliers) &&
+            beem::detail::refineFinalModel(corr, best.F, best.support, !report.degenerateSupport,
+                                           params.threshold, params.refineIterations, Fe, inliers) &&
             inliers.size() >= kMinimumInliers) {
             F.create(3, 3, CV_64F);
             for (int r = 0; r < 3; r++)

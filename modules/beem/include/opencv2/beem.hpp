@@ -112,6 +112,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         70% inliers, 1359 samples became 16); on the accuracy tests and the chessboard rig the same
         success. Default true. */
     CV_PROP_RW bool sweepIfDegenerate;
+    /** The share of |S| by which exploitation's support must grow to restart its count of I_LO
+        samples without improvement (at least one member); a smaller gain is kept without
+        restarting it. In Algorithm 1 every gain restarts the count (0 gives that rule). At large
+        |S| most gains are a few correspondences at the threshold's edge: on aloe at 1/2 scale
+        (|C| = 3170) the run grew 2761 -> 2785 -> 2795 -> 2799 in 18 inner samples, 10 of them
+        after the last gain; with 0.01 it ends at the same support after 11. Below 100 members
+        every gain restarts the count, as in the paper. Default 0.01. */
+    CV_PROP_RW double exploitationRestartGain;
 
     /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
     Ptr<beem::RatioPrior> ratioPrior;
