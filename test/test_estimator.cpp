@@ -278,6 +278,25 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     EXPECT_GE(once, again - 2) << "labelled inliers found with and without the rule";
 }
 
+TEST(BEEM_Estimator, restarting_exploitation_on_large_gains_only_keeps_the_inliers) {
+    // On a real pair exploitation's support grows in small steps at the end (a few members at the
+    // threshold's edge, out of thousands); not restarting I_LO on them draws fewer samples and
+    // ends at the same support, give or take those few. Below 100 members every gain restarts,
+    // as in Algorithm 1.
+    const TwoViewCase c = usableSubset(aloeCase());
+    int labelled = 0;
+    for (int label : c.labels) labelled += label != LABEL_OUTLIER;
+    for (int s = 0; s < 3; s++) {
+        BEEMParams paper;
+        paper.exploitationRestartGain = 0;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, s);
+        EXPECT_TRUE(r.successOn) << "seed " << s;
+        EXPECT_LT(exploitationSamples(r.on), exploitationSamples(r.off)) << "seed " << s;
+        // The rule gives up gains under 1% of |S| per run: at most 1% of the labelled inliers.
+        EXPECT_GE(r.inliersOn, r.inliersOff - 0.01 * labelled) << "seed " << s;
+    }
+}
+
 // The two stopping rules, each with what it promises when it says it stopped.
 void expectStopInvariants(const BEEMReport& r, const BEEMParams& params, const std::string& where) {
     if (r.stopReason == BEEMReport::STOP_CONVERGED) {
@@ -470,6 +489,12 @@ TEST(BEEM_API, bad_input_throws_naming_the_argument) {
     p = BEEMParams();
     p.confidence = 1.0;
     expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, r, noArray(), p); }, "confidence");
+    for (double gain : {-0.01, 1.0, std::numeric_limits<double>::quiet_NaN()}) {
+        p = BEEMParams();
+        p.exploitationRestartGain = gain;
+        expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, r, noArray(), p); },
+                          "exploitationRestartGain");
+    }
 }
 
 TEST(BEEM_API, too_few_usable_correspondences_give_an_empty_Mat) {
