@@ -310,6 +310,7 @@ void expectStopInvariants(const BEEMReport& r, const BEEMParams& params, const s
         EXPECT_EQ(1.0, r.modelQuality) << where;
         EXPECT_FALSE(r.degenerateSupport) << where;
         EXPECT_LT(r.planarFraction, 0.85) << where;
+        EXPECT_GE((1 - r.planarFraction) * r.bestSupport, 8.0) << where << ": members off the plane";
         EXPECT_GE(r.supportSpread, 0.3) << where;
     }
     if (!params.sweepIfDegenerate) {

@@ -116,6 +116,7 @@ std::vector<int> firstMembers(const std::vector<int>& support, size_t count) {
 
 constexpr double SupportDegeneracy::kDegenerateShare;
 constexpr double SupportDegeneracy::kRegionSpread;
+const int SupportDegeneracy::kMinOffPlane;
 const int SupportDegeneracy::kSubset;
 
 SupportDegeneracy::SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold)
@@ -189,7 +190,9 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     const std::vector<int> members = firstMembers(support, kSubset);
     shape.planarFraction = planarFraction(members);
     shape.spread = allRadius_ > 0 ? regionRadius(members) / allRadius_ : 1.0;
-    shape.degenerate = shape.planarFraction >= kDegenerateShare || shape.spread < kRegionSpread;
+    const double offPlane = (1 - shape.planarFraction) * (double)support.size();
+    shape.degenerate =
+        shape.planarFraction >= kDegenerateShare || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
     return shape;
 }
 

@@ -14,7 +14,8 @@ namespace detail {
 struct SupportShape {
     double planarFraction = 0;  // the largest share of the members one homography explains
     double spread = 1;          // their spread over that of all of C (see SupportDegeneracy)
-    bool degenerate = false;    // planarFraction >= kDegenerateShare or spread < kRegionSpread
+    bool degenerate = false;    // planarFraction >= kDegenerateShare, fewer than kMinOffPlane members off
+                                // the plane, or spread < kRegionSpread
 };
 
 /** Evidence about S_best that decides whether the final sweep of local exploration (Section VI: a
@@ -38,6 +39,10 @@ public:
         inliers on a plane (the benchmark's hard scenes) the right S_best is not degenerate, and
         the planar S_best that misses the other 30% is. */
     static constexpr double kDegenerateShare = 0.85;
+    /** Fewer members off the plane than the eight-point minimum do not determine F on their own:
+        on one scene of the accuracy table's dominant-plane set (N = 300), S_best had 23 members,
+        19 of them on the plane, and was missing the other inliers off it. */
+    static const int kMinOffPlane = 8;
     /** A region is small when its radius is under this share of C's (one region of the synthetic
         scenes, 12% of the image's width and height: about 0.15). */
     static constexpr double kRegionSpread = 0.3;

@@ -102,15 +102,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         correspondence from outside it) have not changed S_best. That sweep is what finds the
         inliers off a plane or off a small region, and it costs |C| hypotheses. With this on, it
         runs only while S_best looks degenerate: a homography maps at least 85% of its centres
-        (within twice the threshold), or 85% of them lie in a region under 0.3 of the radius
-        that holds 85% of C (BEEMReport::planarFraction, ::supportSpread). An S_best that is
-        neither is confirmed by global exploration instead, until eq. (1)'s bound for 2-SIFT
-        samples drawn by P_in (w = the share of the P_in mass that S_best holds), and the search
-        ends there (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a
-        change to Algorithm 1's stopping rule; false gives the paper's. Measured on the benchmark
-        grid: the same success in every cell, and 2-6x less time from N = 300 up (at N = 10000,
-        70% inliers, 1359 samples became 16); on the accuracy tests and the chessboard rig the same
-        success. Default true. */
+        (within twice the threshold) or all but fewer than eight, or 85% of them lie in a region
+        under 0.3 of the radius that holds 85% of C (BEEMReport::planarFraction, ::supportSpread). An S_best
+       that is neither is confirmed by global exploration instead, until eq. (1)'s bound for 2-SIFT samples
+       drawn by P_in (w = the share of the P_in mass that S_best holds), and the search ends there
+       (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a change to Algorithm 1's
+       stopping rule; false gives the paper's. Measured on the benchmark grid: the same success in every cell,
+       and 2-6x less time from N = 300 up (at N = 10000, 70% inliers, 1359 samples became 16); on the accuracy
+       tests and the chessboard rig the same success. Default true. */
     CV_PROP_RW bool sweepIfDegenerate;
     /** The share of |S| by which exploitation's support must grow to restart its count of I_LO
         samples without improvement (at least one member); a smaller gain is kept without
@@ -157,7 +156,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     /** The radius around their median that holds 85% of S_best's centres (view 1), over the same
         radius for all of C: small when S_best sits in one region. */
     CV_PROP_RW double supportSpread;
-    //! planarFraction >= 0.85 or supportSpread < 0.3: S_best alone may not determine F
+    //! planarFraction >= 0.85, fewer than 8 members off the plane, or supportSpread < 0.3: S_best
+    //! alone may not determine F
     CV_PROP_RW bool degenerateSupport;
     // The time of each stage of the call, in milliseconds (cv::getTickCount).
     CV_PROP_RW double priorTime;   //!< the inlier-rate fit and P_in of every correspondence
