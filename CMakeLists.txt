@@ -45,8 +45,11 @@ if(BEEM_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
 
+set(BEEM_TESTS_ENABLED OFF)
 if(BEEM_BUILD_TESTS)
-  include(cmake/OpenCVTs.cmake)
+  include(cmake/OpenCVTs.cmake)  # sets BEEM_TESTS_ENABLED when it finds OpenCV's ts source
+endif()
+if(BEEM_TESTS_ENABLED)
   enable_testing()
   file(GLOB BEEM_TEST_SOURCES CONFIGURE_DEPENDS test/*.cpp)
   add_executable(opencv_test_beem ${BEEM_TEST_SOURCES})

@@ -11,11 +11,10 @@ set(OPENCV_SOURCE_DIR "${_beem_default_source}" CACHE PATH
 
 set(_ts_dir "${OPENCV_SOURCE_DIR}/modules/ts")
 if(NOT EXISTS "${_ts_dir}/src/ts.cpp")
-  message(FATAL_ERROR
-    "OpenCV's ts module source was not found in '${OPENCV_SOURCE_DIR}'.\n"
-    "Run 'scripts/setup.sh' (it unpacks Debian's OpenCV ${OpenCV_VERSION} source package into "
-    "~/.cache/beem/opencv-source), or pass -DOPENCV_SOURCE_DIR=<unpacked opencv-${OpenCV_VERSION}>, "
-    "or configure with -DBEEM_BUILD_TESTS=OFF.")
+  # The library and the samples still build; only the tests need ts.
+  message(STATUS "beem: tests off, no OpenCV ts source in '${OPENCV_SOURCE_DIR}' (run scripts/setup.sh "
+                 "or pass -DOPENCV_SOURCE_DIR=<unpacked opencv-${OpenCV_VERSION}> to build them)")
+  return()
 endif()
 file(STRINGS "${OPENCV_SOURCE_DIR}/modules/core/include/opencv2/core/version.hpp" _v
      REGEX "#define CV_VERSION_(MAJOR|MINOR|REVISION) ")
@@ -45,3 +44,4 @@ target_compile_options(beem_opencv_ts PRIVATE -w)
 set_target_properties(beem_opencv_ts PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(beem_opencv_ts PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio
                                             opencv_highgui Threads::Threads)
+set(BEEM_TESTS_ENABLED ON)
