@@ -33,7 +33,8 @@ endif()
 set(BEEM_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/modules/beem)
 file(GLOB BEEM_SOURCES CONFIGURE_DEPENDS ${BEEM_MODULE_DIR}/src/*.cpp)
 add_library(opencv_beem SHARED ${BEEM_SOURCES})
-target_include_directories(opencv_beem PUBLIC ${BEEM_MODULE_DIR}/include ${OpenCV_INCLUDE_DIRS})
+target_include_directories(opencv_beem PUBLIC $<BUILD_INTERFACE:${BEEM_MODULE_DIR}/include>
+                                              $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
 target_link_libraries(opencv_beem PUBLIC ${OpenCV_LIBS} PRIVATE Eigen3::Eigen)
 # CV_EXPORTS only marks symbols visible when CVAPI_EXPORTS is defined (an OpenCV build does it).
 target_compile_definitions(opencv_beem PRIVATE CVAPI_EXPORTS)
@@ -80,3 +81,5 @@ if(BEEM_TESTS_ENABLED)
                    --perf_time_limit=0.5)
   set_tests_properties(opencv_test_beem opencv_perf_beem_validation PROPERTIES TIMEOUT 900)
 endif()
+
+include(cmake/BeemInstall.cmake)

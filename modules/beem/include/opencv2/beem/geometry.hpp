@@ -1,4 +1,4 @@
-// This file is part of the beem module. See README.md at the top of the repository.
+// This file is part of the beem module. See LICENSE and README.md at the top of the repository.
 #ifndef OPENCV_BEEM_GEOMETRY_HPP
 #define OPENCV_BEEM_GEOMETRY_HPP
 
