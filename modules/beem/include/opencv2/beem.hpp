@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 
+#include "opencv2/beem/matching.hpp"
+
 /**
 @defgroup beem Balanced Exploration and Exploitation Model search (BEEM)
 

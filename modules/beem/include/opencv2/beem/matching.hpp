@@ -1,0 +1,99 @@
+// This file is part of the beem module. See LICENSE and README.md at the top of the repository.
+#ifndef OPENCV_BEEM_MATCHING_HPP
+#define OPENCV_BEEM_MATCHING_HPP
+
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+
+namespace cv {
+namespace beem {
+
+//! @addtogroup beem
+//! @{
+
+/** @brief knnMatch(k >= 2) output to BEEM's inputs.
+
+Entry i of the outputs is query keypoint knnMatches[q][0].queryIdx <-> train keypoint
+knnMatches[q][0].trainIdx, with ratio distance0 / distance1; matches[i] is that DMatch, so the mask
+of findFundamentalMatBEEM marks matches[i] with mask[i]. Lists with fewer than two neighbours are
+skipped (LSH, or a train set of one descriptor, can return them).
+
+@param queryKeypoints keypoints of the query descriptors given to knnMatch.
+@param trainKeypoints keypoints of the train descriptors.
+@param knnMatches the output of DescriptorMatcher::knnMatch with k >= 2, each list sorted by
+       distance as knnMatch returns it.
+@param keypoints1 query keypoint of each kept list.
+@param keypoints2 train keypoint of each kept list.
+@param ratios distance0 / distance1 of each kept list, in [0, 1]; 1 when distance1 is 0 (two
+       identical neighbours tell nothing apart).
+@param matches knnMatches[q][0] of each kept list.
+
+A queryIdx or trainIdx outside its keypoints, or a negative, NaN or unsorted pair of distances,
+throws cv::Exception naming the list.
+*/
+CV_EXPORTS_W void fromKnnMatches(const std::vector<KeyPoint>& queryKeypoints,
+                                 const std::vector<KeyPoint>& trainKeypoints,
+                                 const std::vector<std::vector<DMatch>>& knnMatches,
+                                 CV_OUT std::vector<KeyPoint>& keypoints1,
+                                 CV_OUT std::vector<KeyPoint>& keypoints2, CV_OUT std::vector<float>& ratios,
+                                 CV_OUT std::vector<DMatch>& matches);
+
+/** @brief Parameters of ratioMatch; every field says its default.
+
+On 5000 x 5000 SIFT or ORB descriptors of the aloe pair the defaults keep about 97% of the matches
+that exact 2-NN search accepts at ratio 0.8, in a tenth of cv::BFMatcher's time for SIFT; on pairs
+with a strong viewpoint change fewer (about 85% on graf1/graf3), where more trees and checks keep
+more. doc/matching.md has the measurements. */
+struct CV_EXPORTS_W_SIMPLE RatioMatcherParams {
+    CV_WRAP RatioMatcherParams();
+
+    /** Randomized kd-trees searched together, for float descriptors (SIFT). Default 1. */
+    CV_PROP_RW int trees;
+    /** Leaves of the kd-trees visited per query, for float descriptors: more find the true nearest
+        neighbours more often, and cost time. Default 32. */
+    CV_PROP_RW int checks;
+    /** Hash tables of the LSH index, for binary descriptors (ORB, AKAZE, BRISK). Default 8. */
+    CV_PROP_RW int lshTables;
+    /** Bits of each LSH key. Default 16. */
+    CV_PROP_RW int lshKeySize;
+    /** Neighbouring buckets probed: keys within this Hamming distance of the query's. Default 1. */
+    CV_PROP_RW int lshMultiProbeLevel;
+    /** Seed of the random trees and hash functions: the same descriptors give the same matches.
+        cv::theRNG() of the calling thread is used for them and left as it was. Default 0. */
+    CV_PROP_RW int randomSeed;
+};
+
+/** @brief Approximate 2-NN matching with Lowe's ratio, as input for findFundamentalMatBEEM.
+
+Each query descriptor is matched with its nearest train descriptor, approximately: float
+descriptors (CV_32F, e.g. SIFT) by randomized kd-trees with L2 distance, binary ones (CV_8U, e.g.
+ORB, AKAZE, BRISK) by LSH with Hamming distance (cv::flann). The outputs are those of
+fromKnnMatches for the two nearest neighbours found; no ratio threshold is applied (the estimator
+does that). The search runs on cv::getNumThreads() threads; the result does not depend on them.
+
+@param queryKeypoints keypoints of the first image, one per row of @p queryDescriptors.
+@param queryDescriptors N1 x D descriptors of the first image, CV_32F or CV_8U.
+@param trainKeypoints keypoints of the second image, one per row of @p trainDescriptors.
+@param trainDescriptors N2 x D descriptors of the second image, same type and width.
+@param keypoints1 see fromKnnMatches.
+@param keypoints2 see fromKnnMatches.
+@param ratios see fromKnnMatches (distances as cv::BFMatcher reports them: L2, or Hamming bits).
+@param matches see fromKnnMatches: queryIdx, trainIdx and distance of each nearest neighbour.
+@param params index and search parameters.
+
+With fewer than two train descriptors no ratio exists and the outputs are empty. Keypoints and
+descriptors of different counts, or descriptors of another type or of different widths, throw
+cv::Exception.
+*/
+CV_EXPORTS_W void ratioMatch(const std::vector<KeyPoint>& queryKeypoints, InputArray queryDescriptors,
+                             const std::vector<KeyPoint>& trainKeypoints, InputArray trainDescriptors,
+                             CV_OUT std::vector<KeyPoint>& keypoints1,
+                             CV_OUT std::vector<KeyPoint>& keypoints2, CV_OUT std::vector<float>& ratios,
+                             CV_OUT std::vector<DMatch>& matches,
+                             const RatioMatcherParams& params = RatioMatcherParams());
+
+//! @}
+}  // namespace beem
+}  // namespace cv
+
+#endif  // OPENCV_BEEM_MATCHING_HPP
