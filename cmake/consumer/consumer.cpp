@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
-// Fits F to the aloe pair through the installed library: SIFT, 2-NN matching, BEEM. aloe is a
-// rectified pair, so the true epipolar lines are the image rows: nearly all inliers must have y2
+// Fits F to the aloe pair through the installed library: SIFT, BFMatcher::knnMatch, fromKnnMatches, BEEM.
+// aloe is a rectified pair, so the true epipolar lines are the image rows: nearly all inliers must have y2
 // within 2 px of y1 (the 1.5 px Sampson threshold of that F is sqrt(2) * 1.5 px of row distance),
 // and the epipole must be at infinity along x (within 5 degrees).
 #include <cstdio>
@@ -22,11 +22,8 @@ int main(int argc, char** argv) {
     cv::BFMatcher(cv::NORM_L2).knnMatch(dq, dt, knn, 2);
     std::vector<cv::KeyPoint> k1, k2;
     std::vector<float> ratios;
-    for (const std::vector<cv::DMatch>& m : knn) {
-        k1.push_back(q[m[0].queryIdx]);
-        k2.push_back(t[m[0].trainIdx]);
-        ratios.push_back(m[1].distance > 0 ? m[0].distance / m[1].distance : 1.f);
-    }
+    std::vector<cv::DMatch> matches;
+    cv::beem::fromKnnMatches(q, t, knn, k1, k2, ratios, matches);
     cv::Mat mask;
     const cv::Mat F = cv::findFundamentalMatBEEM(k1, k2, ratios, mask);
     int inliers = 0, offRow = 0;
