@@ -10,7 +10,7 @@ namespace cv {
 namespace beem {
 
 RatioMatcherParams::RatioMatcherParams()
-    : trees(1), checks(32), lshTables(8), lshKeySize(16), lshMultiProbeLevel(1), randomSeed(0) {}
+    : trees(1), checks(28), lshTables(8), lshKeySize(16), lshMultiProbeLevel(1), randomSeed(0) {}
 
 void fromKnnMatches(const std::vector<KeyPoint>& queryKeypoints, const std::vector<KeyPoint>& trainKeypoints,
                     const std::vector<std::vector<DMatch>>& knnMatches, std::vector<KeyPoint>& keypoints1,

@@ -40,17 +40,17 @@ CV_EXPORTS_W void fromKnnMatches(const std::vector<KeyPoint>& queryKeypoints,
 
 /** @brief Parameters of ratioMatch; every field says its default.
 
-On 5000 x 5000 SIFT or ORB descriptors of the aloe pair the defaults keep about 97% of the matches
-that exact 2-NN search accepts at ratio 0.8, in a tenth of cv::BFMatcher's time for SIFT; on pairs
-with a strong viewpoint change fewer (about 85% on graf1/graf3), where more trees and checks keep
-more. doc/matching.md has the measurements. */
+On 5000 x 5000 descriptors of the aloe pair the defaults keep 96% (SIFT) and 97% (ORB) of the
+matches that exact 2-NN search accepts at ratio 0.8, SIFT about 11x faster than cv::BFMatcher. On
+pairs with a strong viewpoint change they keep fewer (82-86% on graf1/graf3); more trees and checks
+(SIFT) or a probe level of 2 (binary) keep more, at a cost in time. doc/matching.md has the measurements. */
 struct CV_EXPORTS_W_SIMPLE RatioMatcherParams {
     CV_WRAP RatioMatcherParams();
 
     /** Randomized kd-trees searched together, for float descriptors (SIFT). Default 1. */
     CV_PROP_RW int trees;
     /** Leaves of the kd-trees visited per query, for float descriptors: more find the true nearest
-        neighbours more often, and cost time. Default 32. */
+        neighbours more often, and cost time. Default 28. */
     CV_PROP_RW int checks;
     /** Hash tables of the LSH index, for binary descriptors (ORB, AKAZE, BRISK). Default 8. */
     CV_PROP_RW int lshTables;
