@@ -33,7 +33,8 @@ endif()
 set(BEEM_MODULE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/modules/beem)
 file(GLOB BEEM_SOURCES CONFIGURE_DEPENDS ${BEEM_MODULE_DIR}/src/*.cpp)
 add_library(opencv_beem SHARED ${BEEM_SOURCES})
-target_include_directories(opencv_beem PUBLIC ${BEEM_MODULE_DIR}/include ${OpenCV_INCLUDE_DIRS})
+target_include_directories(opencv_beem PUBLIC $<BUILD_INTERFACE:${BEEM_MODULE_DIR}/include>
+                                              $<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>)
 # The library needs only these; calib3d and imgcodecs are for the evaluation kit.
 target_link_libraries(opencv_beem PUBLIC opencv_core opencv_flann opencv_features2d PRIVATE Eigen3::Eigen)
 # CV_EXPORTS only marks symbols visible when CVAPI_EXPORTS is defined (an OpenCV build does it).
@@ -50,8 +51,11 @@ if(BEEM_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
 
+set(BEEM_TESTS_ENABLED OFF)
 if(BEEM_BUILD_TESTS)
-  include(cmake/OpenCVTs.cmake)
+  include(cmake/OpenCVTs.cmake)  # sets BEEM_TESTS_ENABLED when it finds OpenCV's ts source
+endif()
+if(BEEM_TESTS_ENABLED)
   enable_testing()
   file(GLOB BEEM_TEST_SOURCES CONFIGURE_DEPENDS test/*.cpp)
   add_executable(opencv_test_beem ${BEEM_TEST_SOURCES})
@@ -82,3 +86,5 @@ if(BEEM_BUILD_TESTS)
                    --perf_time_limit=0.5)
   set_tests_properties(opencv_test_beem opencv_perf_beem_validation PROPERTIES TIMEOUT 900)
 endif()
+
+include(cmake/BeemInstall.cmake)
