@@ -139,6 +139,26 @@ struct ProfileRow {
     std::vector<double> total, prior, points, search, refine;
 };
 
+// "| a | b |" for the leading columns, one per method, and the BEEM / USAC_DEFAULT ratio; then the
+// alignment row ("---:" but for the first @p leftAligned columns).
+void writeTableHeader(std::ostream& md, const std::vector<std::string>& leading,
+                      const std::vector<int>& methods, bool withRatio, size_t leftAligned) {
+    md << "|";
+    for (const std::string& c : leading) md << " " << c << " |";
+    for (int m : methods) md << " " << beem::methodName(m) << " |";
+    if (withRatio) md << " BEEM / USAC_DEFAULT |";
+    md << "\n|";
+    const size_t columns = leading.size() + methods.size() + (withRatio ? 1 : 0);
+    for (size_t k = 0; k < columns; k++) md << (k < leftAligned ? " --- |" : " ---: |");
+    md << "\n";
+}
+
+std::string formatRatio(double a, double b) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.2f", a / b);
+    return buf;
+}
+
 struct Grid {
     std::vector<int> sizes, methods;
     std::vector<double> rates, shares;
@@ -368,12 +388,8 @@ int main(int argc, char** argv) {
     md.unsetf(std::ios::floatfield);
     md << std::setprecision(6);  // the grid values as given (0.15, not 0.1)
 
-    md << "Median time in ms (success rate)\n\n| N | inlier rate | deg. share |";
-    for (int m : grid.methods) md << " " << beem::methodName(m) << " |";
-    if (withRatio) md << " BEEM / USAC_DEFAULT |";
-    md << "\n| ---: | ---: | ---: |";
-    for (size_t k = 0; k < grid.methods.size() + (withRatio ? 1 : 0); k++) md << " ---: |";
-    md << "\n";
+    md << "Median time in ms (success rate)\n\n";
+    writeTableHeader(md, {"N", "inlier rate", "deg. share"}, grid.methods, withRatio, 0);
     std::ofstream csv;
     if (!outCsv.empty()) {
         csv.open(outCsv);
@@ -391,29 +407,22 @@ int main(int argc, char** argv) {
                         csv << n << "," << rate << "," << share << "," << beem::methodName(m) << "," << runs
                             << "," << ms << "," << success << "\n";
                 }
-                if (withRatio) {
-                    const double ratio = table.medianMilliseconds(cell, beem::METHOD_BEEM) /
-                                         table.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT);
-                    char buf[32];
-                    std::snprintf(buf, sizeof(buf), "%.2f", ratio);
-                    md << " " << buf << " |";
-                }
+                if (withRatio)
+                    md << " "
+                       << formatRatio(table.medianMilliseconds(cell, beem::METHOD_BEEM),
+                                      table.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT))
+                       << " |";
                 md << "\n";
             }
 
     if (!realRows.empty()) {
         md << "\n## Real pairs\n\nSIFT matches of the setup's images (`opencv-doc`), usable (ratio <= 0.8), "
-              "every method on "
-              "the same matches, seeds 0.."
+              "every "
+              "method on the same matches, seeds 0.."
            << runs - 1
-           << ", interleaved. Median ms, (success rate where the pair is "
-              "labelled), mean accepted matches; the chessboard row pools its pairs' runs.\n\n| pair | "
-              "usable N |";
-        for (int m : grid.methods) md << " " << beem::methodName(m) << " |";
-        if (withRatio) md << " BEEM / USAC_DEFAULT |";
-        md << "\n| --- | ---: |";
-        for (size_t k = 0; k < grid.methods.size() + (withRatio ? 1 : 0); k++) md << " ---: |";
-        md << "\n";
+           << ", interleaved. Median ms, (success rate where the pair is labelled), mean accepted matches; "
+              "the chessboard row pools its pairs' runs.\n\n";
+        writeTableHeader(md, {"pair", "usable N"}, grid.methods, withRatio, 1);
         for (const RealRow& row : realRows) {
             md << "| " << row.name << " | " << row.usable << " |";
             for (int m : grid.methods) {
@@ -426,13 +435,11 @@ int main(int argc, char** argv) {
                        << "%)";
                 md << ", " << std::lround(acc) << " |";
             }
-            if (withRatio) {
-                char buf[32];
-                std::snprintf(buf, sizeof(buf), "%.2f",
-                              median(row.times.at(beem::METHOD_BEEM)) /
-                                  median(row.times.at(beem::METHOD_USAC_DEFAULT)));
-                md << " " << buf << " |";
-            }
+            if (withRatio)
+                md << " "
+                   << formatRatio(median(row.times.at(beem::METHOD_BEEM)),
+                                  median(row.times.at(beem::METHOD_USAC_DEFAULT)))
+                   << " |";
             md << "\n";
         }
     }
