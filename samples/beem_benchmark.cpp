@@ -159,6 +159,17 @@ std::string formatRatio(double a, double b) {
     return buf;
 }
 
+// Run r's scene of a grid cell: a dominant plane holding the share, a general scene at share 0.
+beem::TwoViewCase cellScene(int n, double rate, double share, int r) {
+    beem::SyntheticSceneParams p;
+    p.numCorrespondences = n;
+    p.inlierRate = rate;
+    p.degenerateShare = share;
+    p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
+    p.seed = (uint64)r + 1;
+    return beem::usableSubset(beem::makeSyntheticScene(p), 0.8);
+}
+
 struct Grid {
     std::vector<int> sizes, methods;
     std::vector<double> rates, shares;
@@ -238,13 +249,7 @@ int main(int argc, char** argv) {
             for (double share : grid.shares) {
                 const std::string cell = cellName(n, rate, share);
                 for (int r = 0; r < runs; r++) {
-                    beem::SyntheticSceneParams p;
-                    p.numCorrespondences = n;
-                    p.inlierRate = rate;
-                    p.degenerateShare = share;
-                    p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
-                    p.seed = (uint64)r + 1;
-                    const beem::TwoViewCase c = beem::usableSubset(beem::makeSyntheticScene(p), 0.8);
+                    const beem::TwoViewCase c = cellScene(n, rate, share, r);
                     // Rotating the order spreads any first-call or order effect over all methods.
                     for (size_t k = 0; k < grid.methods.size(); k++) {
                         const int m = grid.methods[(k + (size_t)r) % grid.methods.size()];
@@ -312,13 +317,7 @@ int main(int argc, char** argv) {
                 row.rate = rate;
                 row.share = share;
                 for (int r = 0; r < runs; r++) {
-                    beem::SyntheticSceneParams p;
-                    p.numCorrespondences = n;
-                    p.inlierRate = rate;
-                    p.degenerateShare = share;
-                    p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
-                    p.seed = (uint64)r + 1;
-                    const beem::TwoViewCase c = beem::usableSubset(beem::makeSyntheticScene(p), 0.8);
+                    const beem::TwoViewCase c = cellScene(n, rate, share, r);
                     BEEMParams params;
                     params.threshold = threshold;
                     params.maxIterations = maxIters;
