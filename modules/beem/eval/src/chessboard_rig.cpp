@@ -242,5 +242,36 @@ TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double th
     return c;
 }
 
+TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold,
+                               const Degradation& degradation2, std::vector<uchar>* ambiguous) {
+    CV_Assert(index < rig.pairs.size() && !rig.F.empty());
+    const ChessboardPair& pair = rig.pairs[index];
+    Mat image1, image2;
+    undistort(readGray(pair.image1), image1, rig.cameraMatrix1, rig.distCoeffs1, rig.cameraMatrix1);
+    undistort(readGray(pair.image2), image2, rig.cameraMatrix2, rig.distCoeffs2, rig.cameraMatrix2);
+    TwoViewCase original;
+    TwoViewCase c = matchDegraded(image1, image2, degradation2, original);
+    std::vector<Point2f> board;
+    convexHull(pair.corners1, board);
+    const LabelCounts n = labelByEpipolarDistance(original, rig.F, threshold, board);
+    carryLabels(original, degradation2, c);
+    if (ambiguous) {
+        const Matx33d f(rig.F);
+        ambiguous->assign(c.ratios.size(), 0);
+        for (size_t i = 0; i < c.ratios.size(); i++)
+            (*ambiguous)[i] = original.labels[i] == LABEL_OUTLIER &&
+                              sampsonDistance(f, Point2d(original.keypoints1[i].pt),
+                                              Point2d(original.keypoints2[i].pt)) < 8;
+    }
+    c.image1 = pair.image1.substr(pair.image1.find_last_of("/\\") + 1);
+    c.image2 = pair.image2.substr(pair.image2.find_last_of("/\\") + 1);
+    c.description = format(
+        "chessboard pair %s / %s, undistorted, image 2 degraded (%s); labels by Sampson distance < %g px "
+        "to the rig's F: %d board inliers (label 2), %d off-board inliers, %d outliers",
+        c.image1.c_str(), c.image2.c_str(), degradation2.describe().c_str(), threshold, n.degenerate,
+        n.inliers, n.outliers);
+    return c;
+}
+
 }  // namespace beem
 }  // namespace cv

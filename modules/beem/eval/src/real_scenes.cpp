@@ -124,6 +124,215 @@ TwoViewCase makeAloeCase(const std::string& dataDir, double scale) {
     return c;
 }
 
+std::string Degradation::describe() const {
+    if (isNone()) return "none";
+    std::string s;
+    const auto add = [&s](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
+    if (scale != 1) add(format("x%.2f", scale));
+    if (blurSigma > 0) add(format("blur %.1f", blurSigma));
+    if (noiseSigma > 0) add(format("noise %.1f", noiseSigma));
+    if (jpegQuality > 0) add(format("JPEG %d", jpegQuality));
+    return s;
+}
+
+Degradation drawDegradation(RNG& rng) {
+    Degradation d;
+    d.scale = rng.uniform(0.5, 0.7);
+    d.blurSigma = rng.uniform(1.0, 2.0);
+    d.noiseSigma = rng.uniform(3.0, 8.0);
+    d.jpegQuality = rng.uniform(30, 61);
+    d.seed = (uint64)rng.next() << 32 | rng.next();
+    return d;
+}
+
+Mat degradeImage(const Mat& image, const Degradation& d) {
+    CV_Assert(!image.empty() && image.depth() == CV_8U && d.scale > 0);
+    Mat out = image.clone();
+    if (d.scale != 1) resize(image, out, Size(), d.scale, d.scale, INTER_AREA);
+    if (d.blurSigma > 0) GaussianBlur(out, out, Size(), d.blurSigma);
+    if (d.noiseSigma > 0) {
+        Mat noise(out.size(), CV_32FC(out.channels())), f;
+        RNG rng(d.seed);
+        rng.fill(noise, RNG::NORMAL, 0, d.noiseSigma);
+        out.convertTo(f, CV_32F);
+        Mat(f + noise).convertTo(out, CV_8U);  // saturates at 0 and 255
+    }
+    if (d.jpegQuality > 0) {
+        std::vector<uchar> buffer;
+        imencode(".jpg", out, buffer, {IMWRITE_JPEG_QUALITY, d.jpegQuality});
+        out = imdecode(buffer, out.channels() == 1 ? IMREAD_GRAYSCALE : IMREAD_COLOR);
+    }
+    return out;
+}
+
+Matx33d degradedToOriginal(const Degradation& d) {
+    // Pixel k of the resized image covers original pixels [k / s, (k + 1) / s).
+    const double s = d.scale, t = 0.5 / s - 0.5;
+    return Matx33d(1 / s, 0, t, 0, 1 / s, t, 0, 0, 1);
+}
+
+TwoViewCase matchDegraded(const Mat& image1, const Mat& image2, const Degradation& d, TwoViewCase& original) {
+    TwoViewCase c = matchImages(image1, degradeImage(image2, d));
+    original = c;
+    const Matx33d A = degradedToOriginal(d);
+    for (KeyPoint& k : original.keypoints2) {
+        k.pt = Point2f((float)(A(0, 0) * k.pt.x + A(0, 2)), (float)(A(1, 1) * k.pt.y + A(1, 2)));
+        k.size = (float)(k.size / d.scale);
+    }
+    original.image2Size = image2.size();
+    return c;
+}
+
+void carryLabels(const TwoViewCase& original, const Degradation& d, TwoViewCase& c) {
+    c.labels = original.labels;
+    if (!original.F.empty()) c.F = Mat(degradedToOriginal(d).t() * Matx33d(original.F));
+}
+
+static Mat readGrayAtScale(const std::string& path, double scale) {
+    Mat g = readImage(path, IMREAD_GRAYSCALE);
+    if (scale != 1) resize(g, g, Size(), scale, scale, INTER_AREA);
+    return g;
+}
+
+TwoViewCase makeAloeCase(const std::string& dataDir, double scale, const Degradation& degradation2,
+                         std::vector<uchar>* ambiguous) {
+    const Mat gt = readImage(dataDir + "/aloeGT.png", IMREAD_UNCHANGED);
+    const Mat left = readGrayAtScale(dataDir + "/aloeL.jpg", scale);
+    const Mat right = readGrayAtScale(dataDir + "/aloeR.jpg", scale);
+    TwoViewCase original;
+    TwoViewCase c = matchDegraded(left, right, degradation2, original);
+    const double tIn = 2, tOut = 8;
+    const LabelCounts n = labelByDisparity(original, gt, scale, tIn, tOut);
+    carryLabels(original, degradation2, c);
+    if (ambiguous) {
+        // labelByDisparity's rule again, for the ones it leaves ambiguous.
+        Mat map;
+        gt.convertTo(map, CV_32F);
+        ambiguous->assign(c.ratios.size(), 0);
+        for (size_t i = 0; i < c.ratios.size(); i++) {
+            if (original.labels[i] != LABEL_OUTLIER) continue;
+            const Point2f p1 = original.keypoints1[i].pt, p2 = original.keypoints2[i].pt;
+            const int u = cvRound((p1.x + 0.5) / scale - 0.5), v = cvRound((p1.y + 0.5) / scale - 0.5);
+            const bool inside = u >= 0 && v >= 0 && u < map.cols && v < map.rows;
+            const float dMap = inside ? map.at<float>(v, u) : 0.f;
+            const double dy = std::abs(p2.y - p1.y);
+            if (dy > tOut) continue;
+            (*ambiguous)[i] = !(dMap > 0) || std::abs(p2.x - (p1.x - dMap * scale)) <= tOut;
+        }
+    }
+    c.image1 = "aloeL.jpg";
+    c.image2 = "aloeR.jpg";
+    c.description = format(
+        "aloe, SIFT at scale %g, aloeR degraded (%s); labels from aloeGT: %d inliers (<= %g px), %d "
+        "outliers (> %g px), %d ambiguous kept as label 0",
+        scale, degradation2.describe().c_str(), n.inliers, tIn, n.outliers, tOut, n.ambiguous);
+    return c;
+}
+
+LabelCounts labelByHomography(TwoViewCase& c, const Matx33d& H, Size image2Size, double inlierTolerance,
+                              double outlierTolerance, std::vector<uchar>* ambiguous) {
+    CV_Assert(0 < inlierTolerance && inlierTolerance <= outlierTolerance);
+    LabelCounts counts;
+    c.labels.assign(c.keypoints1.size(), LABEL_OUTLIER);
+    if (ambiguous) ambiguous->assign(c.keypoints1.size(), 0);
+    for (size_t i = 0; i < c.keypoints1.size(); i++) {
+        const Point2f p = c.keypoints1[i].pt;
+        const Vec3d q = H * Vec3d(p.x, p.y, 1);
+        const Point2d x(q[0] / q[2], q[1] / q[2]);
+        const bool inside =
+            q[2] > 0 && x.x >= 0 && x.y >= 0 && x.x < image2Size.width && x.y < image2Size.height;
+        const double e = inside ? norm(x - Point2d(c.keypoints2[i].pt)) : HUGE_VAL;
+        if (e <= inlierTolerance) {
+            c.labels[i] = LABEL_INLIER;
+            counts.inliers++;
+        } else if (e > outlierTolerance) {
+            counts.outliers++;
+        } else {
+            counts.ambiguous++;
+            if (ambiguous) (*ambiguous)[i] = 1;
+        }
+    }
+    return counts;
+}
+
+TwoViewCase makeGrafCase(const std::string& dataDir, const Degradation& degradation2,
+                         std::vector<uchar>* ambiguous) {
+    const Mat g1 = readImage(dataDir + "/graf1.png", IMREAD_GRAYSCALE);
+    const Mat g3 = readImage(dataDir + "/graf3.png", IMREAD_GRAYSCALE);
+    FileStorage fs(dataDir + "/H1to3p.xml", FileStorage::READ);
+    Mat H;
+    if (fs.isOpened()) fs.getFirstTopLevelNode() >> H;
+    if (H.empty()) CV_Error(Error::StsObjectNotFound, "cannot read " + dataDir + "/H1to3p.xml");
+    TwoViewCase original;
+    TwoViewCase c = matchDegraded(g1, g3, degradation2, original);
+    const double tIn = 2, tOut = 10;
+    const LabelCounts n = labelByHomography(original, Matx33d(H), g3.size(), tIn, tOut, ambiguous);
+    carryLabels(original, degradation2, c);
+    c.F.release();
+    c.image1 = "graf1.png";
+    c.image2 = "graf3.png";
+    c.description = format(
+        "graf1 / graf3, graf3 degraded (%s); labels from H1to3p: %d inliers (<= %g px), %d outliers "
+        "(> %g px or no true match), %d ambiguous kept as label 0",
+        degradation2.describe().c_str(), n.inliers, tIn, n.outliers, tOut, n.ambiguous);
+    return c;
+}
+
+std::vector<std::string> priorTrainingWarpImages() {
+    return {"building.jpg", "home.jpg",        "fruits.jpg",       "baboon.jpg",          "messi5.jpg",
+            "board.jpg",    "butterfly.jpg",   "starry_night.jpg", "squirrel_cls.jpg",    "aero1.jpg",
+            "leuvenA.jpg",  "basketball1.png", "rubberwhale1.png", "Blender_Suzanne1.jpg"};
+}
+
+std::vector<std::pair<std::string, std::string>> priorTrainingUnrelatedPairs() {
+    return {{"building.jpg", "fruits.jpg"},
+            {"home.jpg", "baboon.jpg"},
+            {"aero1.jpg", "leuvenA.jpg"},
+            {"basketball1.png", "messi5.jpg"},
+            {"rubberwhale1.png", "board.jpg"},
+            {"Blender_Suzanne1.jpg", "butterfly.jpg"},
+            {"starry_night.jpg", "building.jpg"},
+            {"squirrel_cls.jpg", "aero3.jpg"},
+            {"Blender_Suzanne2.jpg", "home.jpg"},
+            {"leuvenB.jpg", "board.jpg"},
+            {"basketball2.png", "rubberwhale2.png"},
+            {"aero3.jpg", "leuvenB.jpg"}};
+}
+
+std::vector<std::pair<std::string, std::string>> priorTrainingRealPairs() {
+    return {{"aero1.jpg", "aero3.jpg"},
+            {"leuvenA.jpg", "leuvenB.jpg"},
+            {"basketball1.png", "basketball2.png"},
+            {"rubberwhale1.png", "rubberwhale2.png"},
+            {"Blender_Suzanne1.jpg", "Blender_Suzanne2.jpg"}};
+}
+
+std::vector<std::string> priorTrainingImages() {
+    std::vector<std::string> all = priorTrainingWarpImages();
+    for (const auto& p : priorTrainingRealPairs()) {
+        all.push_back(p.first);
+        all.push_back(p.second);
+    }
+    for (const auto& p : priorTrainingUnrelatedPairs()) {
+        all.push_back(p.first);
+        all.push_back(p.second);
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    return all;
+}
+
+std::vector<std::string> accuracyTestImages() {
+    std::vector<std::string> all = {"aloeL.jpg", "aloeR.jpg",  "aloeGT.png", "graf1.png",
+                                    "graf3.png", "H1to3p.xml", "box.png",    "box_in_scene.png"};
+    for (const char* i : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"}) {
+        all.push_back(std::string("left") + i + ".jpg");
+        all.push_back(std::string("right") + i + ".jpg");
+    }
+    std::sort(all.begin(), all.end());
+    return all;
+}
+
 TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2, double scale1,
                               double scale2) {
     TwoViewCase c = matchImageFiles(path1, path2, scale1, scale2);

@@ -63,6 +63,62 @@ labelled by labelByDisparity with aloeGT.png (the full-resolution disparity of a
 2 and 8 px at that scale. There is no degenerate configuration: every inlier has label 1. */
 TwoViewCase makeAloeCase(const std::string& dataDir = sampleDataDir(), double scale = 0.5);
 
+/** @brief A photometric and scale degradation of an image: resized by @p scale (INTER_AREA), blurred
+(Gaussian of @p blurSigma px of the resized image), Gaussian noise of @p noiseSigma grey levels (drawn
+from @p seed) added, and JPEG-compressed at @p jpegQuality, in that order; each step is skipped at its
+neutral value (1, 0, 0, 0). */
+struct Degradation {
+    double scale = 1;
+    double blurSigma = 0;
+    double noiseSigma = 0;
+    int jpegQuality = 0;  //!< 1..100; 0: no JPEG
+    uint64 seed = 0;
+    bool isNone() const { return scale == 1 && blurSigma == 0 && noiseSigma == 0 && jpegQuality == 0; }
+    std::string describe() const;  //!< e.g. "x0.62, blur 1.4, noise 5.1, JPEG 41"
+};
+
+/** The degraded copies of issue #14: scale uniform in [0.5, 0.7], blur sigma in [1, 2], noise sigma in
+    [3, 8], JPEG quality in [30, 60], all from @p rng. */
+Degradation drawDegradation(RNG& rng);
+
+/** @p image (grayscale or colour) degraded by @p d; the same call gives the same image. */
+Mat degradeImage(const Mat& image, const Degradation& d);
+
+/** A, x_original = A x_degraded in homogeneous pixel coordinates (pixel centres aligned as
+    INTER_AREA aligns them): a geometry known in the original image carries over through A. */
+Matx33d degradedToOriginal(const Degradation& d);
+
+/** @brief matchImages(image1, degradeImage(image2, d)), keypoints of image 2 in the degraded image;
+@p original receives the same case with those keypoints moved to image 2's original frame
+(positions through degradedToOriginal, sizes divided by the scale), to be labelled by a geometry of
+the original images; carryLabels then gives the result its labels and F. */
+TwoViewCase matchDegraded(const Mat& image1, const Mat& image2, const Degradation& d, TwoViewCase& original);
+/** Copies the labels of @p original (as from matchDegraded) to @p c, and its F, if any, as
+    A^T F with A = degradedToOriginal(d). */
+void carryLabels(const TwoViewCase& original, const Degradation& d, TwoViewCase& c);
+
+/** makeAloeCase with aloeR degraded by @p degradation2 after the resize by @p scale, the labels
+    carried over through degradedToOriginal. @p ambiguous (optional) receives per correspondence
+    whether the labelling left it ambiguous (labelled 0, but neither clearly right nor wrong). */
+TwoViewCase makeAloeCase(const std::string& dataDir, double scale, const Degradation& degradation2,
+                         std::vector<uchar>* ambiguous = nullptr);
+
+/** @brief Labels correspondences by the homography @p H (x2 ~ H x1) of a planar scene: inlier (1) when
+keypoints2's point is within @p inlierTolerance px of H x1, outlier beyond @p outlierTolerance or
+when H x1 falls outside the image 2 of @p image2Size (no true match exists), ambiguous in between
+(labelled 0; @p ambiguous, when given, marks them). c.F is left as it is: a plane does not determine
+F. */
+LabelCounts labelByHomography(TwoViewCase& c, const Matx33d& H, Size image2Size, double inlierTolerance,
+                              double outlierTolerance, std::vector<uchar>* ambiguous = nullptr);
+
+/** @brief graf1.png / graf3.png of @p dataDir (a painted wall, 40 degrees apart) with image 2
+degraded by @p degradation2, labelled by labelByHomography with H1to3p.xml, tolerances 2 and 10 px
+(of the original images). A planar scene: the case is for the inlier rate of the ratios, not for F
+(c.F is empty). */
+TwoViewCase makeGrafCase(const std::string& dataDir = sampleDataDir(),
+                         const Degradation& degradation2 = Degradation(),
+                         std::vector<uchar>* ambiguous = nullptr);
+
 /** @brief The inner chessboard corners found in both images of one stereo pair. */
 struct ChessboardPair {
     std::string image1, image2;               //!< paths of the left and right images
@@ -119,10 +175,33 @@ and @p threshold, degenerate (label 2) inside the convex hull of the pair's corn
 board plane). Keypoints are in the undistorted images. */
 TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold = 1.5);
 
+/** makeChessboardCase with the undistorted image 2 degraded by @p degradation2, the labels carried
+    over through degradedToOriginal. @p ambiguous (optional) marks the outliers whose Sampson
+    distance to the rig's F (in the original images) is below 8 px, the outlier tolerance of the
+    aloe case: neither clearly right nor clearly wrong. */
+TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold,
+                               const Degradation& degradation2, std::vector<uchar>* ambiguous = nullptr);
+
 /** @brief A pair of unrelated images: SIFT matches (matchImageFiles), every one labelled outlier, no F.
 The right answer of an estimator is no model at all. */
 TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2, double scale1 = 1,
                               double scale2 = 1);
+
+/** @brief The image files of opencv-doc that samples/beem_learn_prior learns the default priors
+from (doc/priors.md): single images warped onto themselves, and the images of the unrelated pairs
+of priorTrainingUnrelatedPairs(). None of them is used by a test: see accuracyTestImages(). */
+std::vector<std::string> priorTrainingImages();
+/** The images warped onto themselves (with degradations) for the ratio samples S_in and S_out. */
+std::vector<std::string> priorTrainingWarpImages();
+/** Real pairs of training images (image 1, image 2) without a known geometry: labelled by a robust
+    fit for the ratio samples. */
+std::vector<std::pair<std::string, std::string>> priorTrainingRealPairs();
+/** The unrelated pairs (image 1, image 2) of training images whose chance support gives P_om. */
+std::vector<std::pair<std::string, std::string>> priorTrainingUnrelatedPairs();
+
+/** The image files the real-scene tests read (aloe, graf, the chessboard rig, the unrelated
+    pairs of the tests), disjoint from priorTrainingImages(). */
+std::vector<std::string> accuracyTestImages();
 
 }  // namespace beem
 }  // namespace cv
