@@ -99,6 +99,34 @@ TEST(BEEM_RatioPrior, blurred_pair_collapses_the_plain_fit_and_the_adapted_fit_r
               3 * prior.inlierProbability(0.78, adapted.alpha, adapted.scale, 0.8));
 }
 
+TEST(BEEM_RatioPrior, likelihood_fit_recovers_known_mixtures) {
+    RNG rng(6);
+    const RatioPrior prior = makePrior(rng);
+    for (double alpha : {0.1, 0.3, 0.6}) {
+        double truth;
+        const std::vector<float> r = mixture(rng, 2000, alpha, 1.0, 0.8, truth);
+        const InlierRateFit fit = prior.fitInlierRateEM(r, 0.8, 20, true);
+        EXPECT_NEAR(truth, fit.alpha, 0.03) << "alpha " << alpha;
+        EXPECT_NEAR(1.0, fit.scale, 0.1) << "alpha " << alpha;
+        EXPECT_LT(fit.residual, 0.03);
+        const InlierRateFit fixed = prior.fitInlierRateEM(r, 0.8, 20, false);
+        EXPECT_EQ(1.0, fixed.scale);
+        EXPECT_NEAR(truth, fixed.alpha, 0.03);
+    }
+    // Inlier ratios stretched by 1.3, as a blurred pair's: the stretch is found and alpha with it.
+    // (Stretched by 1.6, most of these inliers are above the threshold and those left overlap the
+    // outliers: a stretch of the inliers and more outliers then explain the data about as well.)
+    double truth;
+    const std::vector<float> r = mixture(rng, 1000, 0.3, 1.3, 0.8, truth);
+    const InlierRateFit fit = prior.fitInlierRateEM(r, 0.8, 20, true);
+    EXPECT_NEAR(truth, fit.alpha, 0.05);
+    EXPECT_NEAR(1.3, fit.scale, 0.1);
+    // The ends: no inlier, and no ratio under the threshold.
+    const std::vector<float> outliersOnly = drawRatios(rng, 1000, false);
+    EXPECT_LT(prior.fitInlierRateEM(outliersOnly, 0.8, 20, true).alpha, 0.03);
+    EXPECT_EQ(0.0, prior.fitInlierRateEM(std::vector<float>(10, 0.9f), 0.8, 20, true).alpha);
+}
+
 TEST(BEEM_RatioPrior, inlier_probability_is_bayes_rule) {
     RNG rng(4);
     const RatioPrior prior = makePrior(rng);

@@ -19,6 +19,7 @@ BEEMParams::BEEMParams()
       cdfPoints(20),
       minPriorInlierRate(0.05),
       adaptPrior(true),
+      inlierRateByLikelihood(true),
       refineIterations(5),
       screenLocalHypotheses(true),
       exploitSetsOnce(true),
@@ -180,7 +181,9 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     report.pointsTime = lap();
 
     const beem::InlierRateFit fit =
-        prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
+        params.inlierRateByLikelihood
+            ? prior->fitInlierRateEM(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior)
+            : prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
     report.estimatedInlierRate = fit.alpha;
     report.priorScale = fit.scale;
     report.priorFitResidual = fit.residual;

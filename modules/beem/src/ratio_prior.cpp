@@ -255,5 +255,116 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
     return best;
 }
 
+InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold,
+                                          int cdfPoints, bool adaptScale) const {
+    CV_Assert(cdfPoints >= 1 && ratioThreshold > 0 && ratioThreshold <= 1);
+    std::vector<float> used;
+    used.reserve(ratios.size());
+    for (float r : ratios)
+        if (r <= ratioThreshold) used.push_back(r);
+    InlierRateFit best;
+    if (used.empty()) return best;
+    // The ratios binned at 1/250 of the threshold, a fifth of the smallest KDE bandwidth: the
+    // likelihood costs the same for any number of correspondences.
+    const int bins = 250;
+    std::vector<double> count(bins, 0.0);
+    for (float r : used) count[std::min(bins - 1, (int)(r / ratioThreshold * bins))] += 1;
+    std::vector<double> center, weight;
+    for (int b = 0; b < bins; b++)
+        if (count[b] > 0) {
+            center.push_back((b + 0.5) * ratioThreshold / bins);
+            weight.push_back(count[b]);
+        }
+    const size_t m = center.size();
+    const double outMass = std::max(1e-12, outlierCdf(ratioThreshold));
+    std::vector<double> fo(m), fi(m);
+    for (size_t b = 0; b < m; b++) fo[b] = outlierDensity(center[b]) / outMass;
+    // The stretches tried: 41 even in log over [0.7, 2.5], chosen on the training warps of the
+    // default prior (doc/priors.md).
+    const double minScale = 0.7, maxScale = 2.5;
+    const int steps = adaptScale ? 41 : 1;
+    const auto scaleAt = [&](int k) {
+        return steps > 1 ? std::exp(std::log(minScale) +
+                                    k * (std::log(maxScale) - std::log(minScale)) / (steps - 1))
+                         : 1.0;
+    };
+    // The likelihood's maximum over alpha at one stretch. It is concave in alpha: its maximum is
+    // where the derivative changes sign, found by Newton steps kept inside a shrinking bracket
+    // (bisection when a step leaves it).
+    const auto fitAt = [&](double s, double& alpha) {
+        const double inMass = inlierCdf(ratioThreshold, s);
+        if (!(inMass > 0)) return -HUGE_VAL;
+        for (size_t b = 0; b < m; b++) fi[b] = inlierDensity(center[b], s) / inMass;
+        const auto derivatives = [&](double a, double& d1, double& d2) {
+            d1 = 0;
+            d2 = 0;
+            for (size_t b = 0; b < m; b++) {
+                const double diff = fi[b] - fo[b], mix = a * fi[b] + (1 - a) * fo[b];
+                d1 += weight[b] * diff / mix;
+                d2 -= weight[b] * diff * diff / (mix * mix);
+            }
+        };
+        double d1, d2, a;
+        derivatives(0, d1, d2);
+        if (d1 <= 0) {
+            a = 0;
+        } else {
+            derivatives(1, d1, d2);
+            if (d1 >= 0) {
+                a = 1;
+            } else {
+                double lo = 0, hi = 1;
+                a = alpha > 0 && alpha < 1 ? alpha : 0.5;  // the neighbouring stretch's alpha
+                for (int it = 0; it < 60 && hi - lo > 1e-9; it++) {
+                    derivatives(a, d1, d2);
+                    (d1 > 0 ? lo : hi) = a;
+                    double next = d2 < 0 ? a - d1 / d2 : 0.5 * (lo + hi);
+                    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+                    if (std::abs(next - a) < 1e-9) break;
+                    a = next;
+                }
+            }
+        }
+        alpha = a;
+        double logLikelihood = 0;
+        for (size_t b = 0; b < m; b++) logLikelihood += weight[b] * std::log(a * fi[b] + (1 - a) * fo[b]);
+        return logLikelihood;
+    };
+    // Coarse to fine, as fitInlierRate's stretch search: every fourth stretch, then the three
+    // either side of the best of those (17 fits instead of 41; on the training warps the same
+    // alpha as the whole grid to 0.001 in mean).
+    double bestLogLikelihood = -HUGE_VAL, alpha = 0.5;
+    int bestK = -1;
+    const auto tryScale = [&](int k) {
+        const double ll = fitAt(scaleAt(k), alpha);
+        if (ll > bestLogLikelihood) {
+            bestLogLikelihood = ll;
+            best.alpha = alpha;
+            best.scale = scaleAt(k);
+            bestK = k;
+        }
+    };
+    for (int k = 0; k < steps; k += 4) tryScale(k);
+    const int coarse = bestK;
+    if (coarse >= 0 && steps > 1) {
+        alpha = best.alpha;
+        for (int k = std::max(0, coarse - 3); k <= std::min(steps - 1, coarse + 3); k++)
+            if (k != coarse) tryScale(k);
+    }
+    // The CDF residual at the fit, as fitInlierRate reports it.
+    std::sort(used.begin(), used.end());
+    const double inT = std::max(1e-12, inlierCdf(ratioThreshold, best.scale));
+    double ss = 0;
+    for (int j = 0; j < cdfPoints; j++) {
+        const double rho = (j + 1) * ratioThreshold / (cdfPoints + 1);
+        const double model =
+            best.alpha * inlierCdf(rho, best.scale) / inT + (1 - best.alpha) * outlierCdf(rho) / outMass;
+        const double e = empiricalCdf(used, rho) - model;
+        ss += e * e;
+    }
+    best.residual = std::sqrt(ss / cdfPoints);
+    return best;
+}
+
 }  // namespace beem
 }  // namespace cv

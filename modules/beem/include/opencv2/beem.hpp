@@ -76,6 +76,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the inlier
         ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
     CV_PROP_RW bool adaptPrior;
+    /** Fit alpha by maximum likelihood of the two-component mixture of ratios (the outlier density
+        fixed, the inlier density stretched over [0.7, 2.5] with adaptPrior;
+        beem::RatioPrior::fitInlierRateEM) instead of the paper's least squares on cdfPoints CDF
+        equations (beem::RatioPrior::fitInlierRate). Chosen on the prior's training warps, each
+        image left out of the prior it is fitted with (doc/priors.md): mean |alpha-hat - alpha|
+        0.035 against 0.040 on sharp warps, 0.060 against 0.062 degraded, 0.23 against 0.36 tilted
+        by 37-63 degrees, 0.11 against 0.15 tilted and degraded. Default true. */
+    CV_PROP_RW bool inlierRateByLikelihood;
     /** Most iterations minimising the Sampson error of the final rank-2 refit; they stop earlier
         once one lowers that error by less than a relative 1e-6. Default 5. */
     CV_PROP_RW int refineIterations;

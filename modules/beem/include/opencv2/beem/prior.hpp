@@ -62,6 +62,20 @@ public:
     InlierRateFit fitInlierRate(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                 bool adaptScale) const;
 
+    /** @brief Fits alpha by maximum likelihood of the mixture
+        alpha f_in(r / s) / s + (1 - alpha) f_out(r) over the ratios r <= r_thresh, both densities
+        conditioned on r <= r_thresh.
+
+    The outlier density is fixed; with @p adaptScale the inlier density's stretch s is free over
+    [0.7, 2.5] (41 steps even in log, searched coarse to fine), else s = 1. At each s, alpha
+    maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the ratios
+    binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the N_R = @p cdfPoints CDF
+    equations of fitInlierRate at the fitted alpha and s, so that both fits report the same
+    measure. Of a pair that follows neither density (a blurred or textureless pair) this is less
+    biased than the least-squares fit: doc/priors.md has the errors of both. */
+    InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
+                                  bool adaptScale) const;
+
     /** P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold and
         both densities conditioned on that. */
     double inlierProbability(double r, double alpha, double scale = 1, double ratioThreshold = 1) const;
