@@ -2,16 +2,22 @@
 //
 // Learns the samples behind BEEM's priors from real images, and writes them as a FileStorage file
 // and (with --inc) as the C++ include that the library ships as its default:
-//   - S_in / S_out, distance ratios of correct and wrong SIFT matches, from image pairs whose
-//     mapping is known exactly: graf1 -> graf3 with its homography, and each image against a
-//     copy of itself warped by a random homography (perspective, rotation, scale, mild noise);
+//   - S_in / S_out, distance ratios of correct and wrong SIFT matches, from each training image
+//     (beem::priorTrainingWarpImages()) against a copy of itself warped by a random homography
+//     (perspective, rotation, scale) and, on half of the warps, degraded as issue #14's test copies
+//     are (rescale, blur, noise, JPEG);
 //   - P_om samples, the chance support of 2-SIFT-NSC models fitted to two wrong matches, on
-//     pairs of unrelated images (every match is wrong).
+//     unrelated pairs of training images (beem::priorTrainingUnrelatedPairs()).
+// No image of the tests is read (beem::accuracyTestImages(); doc/priors.md lists both).
+// --evaluate prints the error of the inlier-rate fit on the training warps, each warp's image left
+// out of the prior it is fitted with: what the fit's constants were chosen on.
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <opencv2/beem.hpp>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -39,32 +45,46 @@ Mat load(const std::string& dir, const std::string& name) {
     return m;
 }
 
-// Labels the matches of a pair related by homography H: inlier within 2 px, outlier beyond 10 px;
-// the ambiguous ones in between are left out of both samples.
-void collectRatios(const beem::TwoViewCase& c, const Matx33d& H, Size size2, std::vector<float>& in,
-                   std::vector<float>& out) {
-    for (size_t i = 0; i < c.ratios.size(); i++) {
-        const Point2f p = c.keypoints1[i].pt;
-        const Vec3d q = H * Vec3d(p.x, p.y, 1);
-        const Point2d x(q[0] / q[2], q[1] / q[2]);
-        if (x.x < 0 || x.y < 0 || x.x >= size2.width || x.y >= size2.height)
-            continue;  // no true match exists
-        const double e = norm(x - Point2d(c.keypoints2[i].pt));
-        if (e < 2)
-            in.push_back(c.ratios[i]);
-        else if (e > 10)
-            out.push_back(c.ratios[i]);
-    }
+// A warp of a training image: its ratios and labels (1 inlier within 2 px of the homography's
+// point, 0 outlier beyond 10 px or without a true match, -1 ambiguous in between).
+struct LabelledWarp {
+    int image = 0;
+    bool degraded = false;
+    int kind = 0;  // 0 sharp, 1 degraded, 2 tilted, 3 tilted and degraded
+    std::vector<float> ratios;
+    std::vector<int> labels;
+};
+
+LabelledWarp labelWarp(const beem::TwoViewCase& inOriginalFrame, const Matx33d& H, Size size2) {
+    beem::TwoViewCase c = inOriginalFrame;
+    std::vector<uchar> ambiguous;
+    beem::labelByHomography(c, H, size2, 2, 10, &ambiguous);
+    LabelledWarp w;
+    w.ratios = c.ratios;
+    w.labels.resize(c.ratios.size());
+    for (size_t i = 0; i < c.ratios.size(); i++)
+        w.labels[i] = ambiguous[i] ? -1 : c.labels[i] == beem::LABEL_INLIER ? 1 : 0;
+    return w;
 }
 
-Matx33d randomHomography(RNG& rng, Size size) {
+// A random homography about the image centre: rotation, scale, perspective and a shift; with
+// @p tilted also the foreshortening of a plane seen 37-63 degrees off its normal (an affine tilt of
+// 0.45-0.8 in a random direction), the viewpoint change of a real pair.
+Matx33d randomHomography(RNG& rng, Size size, bool tilted) {
     const double angle = rng.uniform(-30.0, 30.0) * CV_PI / 180, scale = std::exp(rng.uniform(-0.25, 0.25));
     const double cx = size.width / 2.0, cy = size.height / 2.0;
     const Matx33d T(1, 0, -cx, 0, 1, -cy, 0, 0, 1), Ti(1, 0, cx, 0, 1, cy, 0, 0, 1);
+    const double p = tilted ? 8e-4 : 4e-4;
     const Matx33d S(scale * std::cos(angle), -scale * std::sin(angle), 0, scale * std::sin(angle),
-                    scale * std::cos(angle), 0, rng.uniform(-4e-4, 4e-4), rng.uniform(-4e-4, 4e-4), 1);
+                    scale * std::cos(angle), 0, rng.uniform(-p, p), rng.uniform(-p, p), 1);
+    Matx33d tilt = Matx33d::eye();
+    if (tilted) {
+        const double phi = rng.uniform(0.0, CV_PI), t = rng.uniform(0.45, 0.8);
+        const Matx33d R(std::cos(phi), -std::sin(phi), 0, std::sin(phi), std::cos(phi), 0, 0, 0, 1);
+        tilt = R * Matx33d(t, 0, 0, 0, 1, 0, 0, 0, 1) * R.t();
+    }
     const Matx33d shift(1, 0, rng.uniform(-30.0, 30.0), 0, 1, rng.uniform(-30.0, 30.0), 0, 0, 1);
-    return shift * Ti * S * T;
+    return shift * Ti * S * tilt * T;
 }
 
 // Chance support of 2-SIFT-NSC models on wrong matches, beyond the sample's own two.
@@ -113,6 +133,179 @@ void writeArray(std::ofstream& f, const char* name, const std::vector<float>& v)
     f << "\n};\n";
 }
 
+// Maximum likelihood of the mixture alpha f_in(r / s) / s + (1 - alpha) f_out(r) over r <= t, the
+// outlier density fixed and the inlier density stretched by s (log-spaced over [sMin, sMax]): EM on
+// alpha at each s, the best likelihood kept.
+beem::InlierRateFit emFit(const beem::RatioPrior& prior, const std::vector<float>& ratios, double t,
+                          double sMin, double sMax, int steps) {
+    std::vector<float> used;
+    for (float r : ratios)
+        if (r <= t) used.push_back(r);
+    beem::InlierRateFit best;
+    if (used.empty()) return best;
+    const double outMass = std::max(1e-12, prior.outlierCdf(t));
+    std::vector<double> fo(used.size()), fi(used.size());
+    for (size_t i = 0; i < used.size(); i++) fo[i] = prior.outlierDensity(used[i]) / outMass;
+    double bestLl = -HUGE_VAL;
+    for (int k = 0; k < steps; k++) {
+        const double s =
+            steps > 1 ? std::exp(std::log(sMin) + k * (std::log(sMax) - std::log(sMin)) / (steps - 1)) : sMin;
+        const double inMass = prior.inlierCdf(t, s);
+        if (!(inMass > 0)) continue;
+        for (size_t i = 0; i < used.size(); i++) fi[i] = prior.inlierDensity(used[i], s) / inMass;
+        double a = 0.5;
+        for (int it = 0; it < 500; it++) {
+            double sum = 0;
+            for (size_t i = 0; i < used.size(); i++) sum += a * fi[i] / (a * fi[i] + (1 - a) * fo[i]);
+            const double next = sum / used.size();
+            const bool done = std::abs(next - a) < 1e-7;
+            a = next;
+            if (done) break;
+        }
+        double ll = 0;
+        for (size_t i = 0; i < used.size(); i++) ll += std::log(a * fi[i] + (1 - a) * fo[i]);
+        if (ll > bestLl) {
+            bestLl = ll;
+            best.alpha = a;
+            best.scale = s;
+            best.residual = -ll / used.size();
+        }
+    }
+    return best;
+}
+
+// EM on the weights of a mixture of the inlier density stretched by K scales over [0.7, sMax] and
+// the fixed outlier density; alpha is the inlier components' total weight. Binned ratios.
+double mixFit(const beem::RatioPrior& prior, const std::vector<float>& ratios, double t, double sMax, int K,
+              const std::vector<const beem::RatioPrior*>& bank = {}) {
+    if (!bank.empty()) K = (int)bank.size() * std::max(1, K);
+    const int bins = 160;
+    std::vector<double> count(bins, 0);
+    double n = 0;
+    for (float r : ratios)
+        if (r <= t) {
+            count[std::min(bins - 1, (int)(r / t * bins))] += 1;
+            n += 1;
+        }
+    if (n == 0) return 0;
+    std::vector<std::vector<double>> f(K + 1, std::vector<double>(bins));
+    for (int k = 0; k <= K; k++)
+        for (int b = 0; b < bins; b++) {
+            const double r = (b + 0.5) * t / bins;
+            if (k == K) {
+                f[k][b] = prior.outlierDensity(r) / std::max(1e-12, prior.outlierCdf(t));
+            } else {
+                if (!bank.empty()) {
+                    const int per = K / (int)bank.size(), j = k % per;
+                    const double sc =
+                        per > 1 ? std::exp(std::log(1 / sMax) + j * 2 * std::log(sMax) / (per - 1)) : 1;
+                    const beem::RatioPrior& p = *bank[k / per];
+                    f[k][b] = p.inlierDensity(r, sc) / std::max(1e-12, p.inlierCdf(t, sc));
+                    continue;
+                }
+                const double sc =
+                    K > 1 ? std::exp(std::log(0.7) + k * (std::log(sMax) - std::log(0.7)) / (K - 1)) : 1;
+                f[k][b] = prior.inlierDensity(r, sc) / std::max(1e-12, prior.inlierCdf(t, sc));
+            }
+        }
+    std::vector<double> w(K + 1, 1.0 / (K + 1)), next(K + 1);
+    for (int it = 0; it < 500; it++) {
+        std::fill(next.begin(), next.end(), 0.0);
+        for (int b = 0; b < bins; b++) {
+            if (count[b] == 0) continue;
+            double mix = 0;
+            for (int k = 0; k <= K; k++) mix += w[k] * f[k][b];
+            for (int k = 0; k <= K; k++) next[k] += count[b] * w[k] * f[k][b] / mix;
+        }
+        for (int k = 0; k <= K; k++) w[k] = next[k] / n;
+    }
+    return 1 - w[K];
+}
+
+// The inlier rate among the ratios <= threshold, ambiguous matches left out.
+double trueInlierRate(const LabelledWarp& w, double threshold) {
+    int in = 0, out = 0;
+    for (size_t i = 0; i < w.ratios.size(); i++)
+        if (w.ratios[i] <= threshold && w.labels[i] >= 0) (w.labels[i] ? in : out)++;
+    return in + out ? (double)in / (in + out) : 0;
+}
+
+beem::RatioPrior priorFrom(const std::vector<LabelledWarp>& warps, int leaveOut, RNG& rng,
+                           int degraded = -1) {
+    std::vector<float> in, out;
+    for (const LabelledWarp& w : warps) {
+        if (w.image < 0 || w.image == leaveOut || (degraded >= 0 && w.kind != degraded)) continue;
+        for (size_t i = 0; i < w.ratios.size(); i++)
+            if (w.labels[i] == 1)
+                in.push_back(w.ratios[i]);
+            else if (w.labels[i] == 0)
+                out.push_back(w.ratios[i]);
+    }
+    return beem::RatioPrior(subsample(in, 3000, rng), subsample(out, 6000, rng));
+}
+
+void evaluate(const std::vector<LabelledWarp>& warps, int images,
+              const std::vector<beem::TwoViewCase>& unrelated, RNG& rng) {
+    {
+        // Unrelated pairs: every match is wrong, alpha is 0.
+        const beem::RatioPrior prior = priorFrom(warps, -1, rng);
+        double worst = 0, sum = 0;
+        for (const beem::TwoViewCase& c : unrelated) {
+            const double a = prior.fitInlierRateEM(c.ratios, 0.8, 20, true).alpha;
+            sum += a;
+            worst = std::max(worst, a);
+            std::printf("unrelated %s / %s: alpha-hat %.3f (least squares %.3f)\n", c.image1.c_str(),
+                        c.image2.c_str(), a, prior.fitInlierRate(c.ratios, 0.8, 20, true).alpha);
+        }
+        std::printf("unrelated training pairs: mean alpha-hat %.3f, largest %.3f\n", sum / unrelated.size(),
+                    worst);
+    }
+    const double t = 0.8;
+    struct Err {
+        double sum = 0, worst = 0;
+        int n = 0, collapsed = 0;
+    };
+    std::map<std::string, Err> errors[5];
+    for (int leave = 0; leave < images; leave++) {
+        const beem::RatioPrior prior = priorFrom(warps, leave, rng);
+        const beem::RatioPrior k0 = priorFrom(warps, leave, rng, 0), k1 = priorFrom(warps, leave, rng, 1),
+                               k2 = priorFrom(warps, leave, rng, 2), k3 = priorFrom(warps, leave, rng, 3);
+        const std::vector<const beem::RatioPrior*> bank = {&k0, &k1, &k2, &k3};
+        for (const LabelledWarp& w : warps) {
+            if (w.image != leave && w.image != -1 - leave) continue;
+            const double truth = trueInlierRate(w, t);
+            std::map<std::string, double> est;
+            est["ls"] = prior.fitInlierRate(w.ratios, t, 20, false).alpha;
+            est["ls+scale"] = prior.fitInlierRate(w.ratios, t, 20, true).alpha;
+            est["em"] = emFit(prior, w.ratios, t, 1, 1, 1).alpha;
+            est["em+s[.7,1.6]"] = emFit(prior, w.ratios, t, 0.7, 1.6, 31).alpha;
+            est["lib-em"] = prior.fitInlierRateEM(w.ratios, t, 20, true).alpha;
+            est["em+s[.7,2.5]"] = emFit(prior, w.ratios, t, 0.7, 2.5, 41).alpha;
+            est["em+s[.7,3.5]"] = emFit(prior, w.ratios, t, 0.7, 3.5, 51).alpha;
+            est["em+s[.5,2.5]"] = emFit(prior, w.ratios, t, 0.5, 2.5, 51).alpha;
+            for (double smax : {1.6, 2.5}) est[format("mix%.1f", smax)] = mixFit(prior, w.ratios, t, smax, 9);
+            est["bank3x1.25"] = mixFit(prior, w.ratios, t, 1.25, 3, bank);
+            std::printf("%d %s truth %.3f", w.image, w.degraded ? "degraded" : "clean", truth);
+            for (const auto& e : est) {
+                Err& x = errors[w.kind][e.first];
+                const double d = std::abs(e.second - truth);
+                x.sum += d;
+                x.worst = std::max(x.worst, d);
+                x.n++;
+                x.collapsed += truth >= 0.2 && e.second < 0.05;
+                std::printf("  %s %.3f", e.first.c_str(), e.second);
+            }
+            std::printf("\n");
+        }
+    }
+    const char* kinds[] = {"sharp", "degraded", "tilted", "tilted+degraded", "real pairs"};
+    for (int d = 0; d < 5; d++)
+        for (const auto& e : errors[d])
+            std::printf("%-16s %-14s mean |err| %.3f, worst %.3f, collapsed %d of %d\n", kinds[d],
+                        e.first.c_str(), e.second.sum / e.second.n, e.second.worst, e.second.collapsed,
+                        e.second.n);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -122,7 +315,10 @@ int main(int argc, char** argv) {
         "{out | beem_prior.yml | FileStorage file to write}"
         "{inc | | also write the library's default_prior_data.inc here}"
         "{threshold | 1.5 | threshold (px) at which P_om is learned}"
-        "{warps | 4 | random homography warps per image}"
+        "{warps | 8 | random homography warps per image (sharp, degraded, tilted, tilted and degraded in "
+        "turn)}"
+        "{evaluate | | print the inlier-rate fit's errors on the warps, leaving each image out}"
+        "{real-in-samples | false | also pool the real training pairs' ratios into S_in / S_out}"
         "{seed | 1 | random seed}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Learns the ratio densities and P_om samples of BEEM's priors from real images.");
@@ -136,45 +332,90 @@ int main(int argc, char** argv) {
     const double offset = BEEMParams().pointOffset;
     RNG rng((uint64)parser.get<int>("seed"));
 
-    std::vector<float> in, out, pom;
-    {
-        const Mat g1 = load(dir, "graf1.png"), g3 = load(dir, "graf3.png");
-        FileStorage fs(dir + "/H1to3p.xml", FileStorage::READ);
-        Mat H;
-        fs.getFirstTopLevelNode() >> H;
-        const Features f1 = detect(g1), f3 = detect(g3);
-        collectRatios(beem::matchDescriptors(f1.keypoints, f1.descriptors, f3.keypoints, f3.descriptors),
-                      Matx33d(H), g3.size(), in, out);
-        std::printf("graf1-graf3: %zu inlier, %zu outlier ratios\n", in.size(), out.size());
-    }
-    const char* images[] = {"aloeL.jpg",        "left01.jpg", "right07.jpg",
-                            "box_in_scene.png", "graf1.png",  "box.png"};
-    for (const char* name : images) {
-        const Mat img = load(dir, name);
-        const Features f1 = detect(img);
+    const std::vector<std::string> images = beem::priorTrainingWarpImages();
+    const bool realInSamples = parser.get<bool>("real-in-samples");
+    std::vector<LabelledWarp> warps;
+    for (size_t k = 0; k < images.size(); k++) {
+        const Mat img = load(dir, images[k]);
         for (int w = 0; w < parser.get<int>("warps"); w++) {
-            const Matx33d H = randomHomography(rng, img.size());
-            Mat warped, noise(img.size(), CV_16S);
+            // Four kinds in turn: sharp, degraded, tilted, tilted and degraded.
+            const Matx33d H = randomHomography(rng, img.size(), w % 4 >= 2);
+            Mat warped;
             warpPerspective(img, warped, Mat(H), img.size(), INTER_LINEAR, BORDER_REFLECT);
-            randn(noise, 0, 2);
-            warped.convertTo(warped, CV_16S);
-            Mat(warped + noise).convertTo(warped, CV_8U);
-            const Features f2 = detect(warped);
-            collectRatios(beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors),
-                          H, img.size(), in, out);
+            beem::Degradation d;
+            if (w % 2) {
+                d = beem::drawDegradation(rng);
+            } else {
+                d.noiseSigma = 2;  // the sensor noise of a sharp image
+                d.seed = rng.next();
+            }
+            beem::TwoViewCase original;
+            beem::matchDegraded(img, warped, d, original);
+            LabelledWarp lw = labelWarp(original, H, img.size());
+            lw.image = (int)k;
+            lw.degraded = w % 2;
+            lw.kind = w % 4;
+            warps.push_back(lw);
         }
-        std::printf("after %s: %zu inlier, %zu outlier ratios\n", name, in.size(), out.size());
+        std::printf("%s: %d warps\n", images[k].c_str(), parser.get<int>("warps"));
     }
-    const char* unrelated[][2] = {{"box.png", "aloeL.jpg"},     {"graf1.png", "left01.jpg"},
-                                  {"aloeR.jpg", "right03.jpg"}, {"box_in_scene.png", "graf3.png"},
-                                  {"left05.jpg", "aloeL.jpg"},  {"box.png", "graf1.png"}};
-    for (auto& pair : unrelated) {
-        const Features f1 = detect(load(dir, pair[0])), f2 = detect(load(dir, pair[1]));
+    // Real pairs of training images, labelled by a robust F (USAC_MAGSAC at 1 px on the matches
+    // under the ratio threshold): inlier below 1.5 px Sampson distance, outlier from 8 px, as the
+    // chessboard rig's pairs; ambiguous in between. Kind 4; left out with their first image.
+    for (const auto& pair : beem::priorTrainingRealPairs()) {
+        const beem::TwoViewCase c = beem::matchImageFiles(dir + "/" + pair.first, dir + "/" + pair.second);
+        std::vector<Point2f> p1, p2;
+        for (size_t i = 0; i < c.ratios.size(); i++)
+            if (c.ratios[i] <= 0.8f) {
+                p1.push_back(c.keypoints1[i].pt);
+                p2.push_back(c.keypoints2[i].pt);
+            }
+        cv::setRNGSeed(1);
+        const Mat F = findFundamentalMat(p1, p2, USAC_MAGSAC, 1.0, 0.999, 10000);
+        if (F.rows != 3) {
+            std::printf("%s / %s: no F, skipped\n", pair.first.c_str(), pair.second.c_str());
+            continue;
+        }
+        LabelledWarp lw;
+        lw.kind = 4;
+        lw.degraded = false;
+        lw.image = (int)(std::find(images.begin(), images.end(), pair.first) - images.begin());
+        lw.ratios = c.ratios;
+        lw.labels.resize(c.ratios.size());
+        int counts[3] = {0, 0, 0};
+        for (size_t i = 0; i < c.ratios.size(); i++) {
+            const double e =
+                beem::sampsonDistance(Matx33d(F), Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt));
+            lw.labels[i] = e < 1.5 ? 1 : e < 8 ? -1 : 0;
+            counts[lw.labels[i] + 1]++;
+        }
+        std::printf("%s / %s: %d inliers, %d outliers, %d ambiguous\n", pair.first.c_str(),
+                    pair.second.c_str(), counts[2], counts[1], counts[0]);
+        if (!realInSamples) lw.image = -1 - lw.image;  // evaluated with its image left out, never pooled
+        warps.push_back(lw);
+    }
+    if (parser.has("evaluate")) {
+        std::vector<beem::TwoViewCase> unrelated;
+        for (const auto& pair : beem::priorTrainingUnrelatedPairs())
+            unrelated.push_back(beem::matchImageFiles(dir + "/" + pair.first, dir + "/" + pair.second));
+        evaluate(warps, (int)images.size(), unrelated, rng);
+        return 0;
+    }
+    std::vector<float> in, out, pom;
+    for (const LabelledWarp& w : warps)
+        for (size_t i = 0; i < w.ratios.size() && w.image >= 0; i++)
+            if (w.labels[i] == 1)
+                in.push_back(w.ratios[i]);
+            else if (w.labels[i] == 0)
+                out.push_back(w.ratios[i]);
+    std::printf("warps: %zu inlier, %zu outlier ratios\n", in.size(), out.size());
+    for (const auto& pair : beem::priorTrainingUnrelatedPairs()) {
+        const Features f1 = detect(load(dir, pair.first)), f2 = detect(load(dir, pair.second));
         const beem::TwoViewCase c =
             beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors);
         collectOutlierSupport(c, threshold, offset, 2000, rng, pom);
-        std::printf("%s vs %s: %zu matches, %zu outlier models so far\n", pair[0], pair[1], c.ratios.size(),
-                    pom.size());
+        std::printf("%s vs %s: %zu matches, %zu outlier models so far\n", pair.first.c_str(),
+                    pair.second.c_str(), c.ratios.size(), pom.size());
     }
     in = subsample(in, 3000, rng);
     out = subsample(out, 6000, rng);
@@ -194,10 +435,26 @@ int main(int argc, char** argv) {
     }
     if (parser.has("inc")) {
         std::ofstream f(parser.get<std::string>("inc"));
-        f << "// Generated by samples/beem_learn_prior (threshold " << threshold
-          << " px for P_om) from the images of Debian's opencv-doc\n"
-             "// package: graf1/graf3 with H1to3p, random homography warps of aloeL, left01, right07,\n"
-             "// box_in_scene, graf1 and box, and six unrelated pairs. Do not edit; run the tool again.\n";
+        f << "// Generated by samples/beem_learn_prior --warps=" << parser.get<int>("warps")
+          << " --seed=" << parser.get<int>("seed") << " --threshold=" << threshold
+          << (realInSamples ? " --real-in-samples=true" : "")
+          << " --inc=<this file>\n"
+             "// from the training images of Debian's opencv-doc (doc/priors.md), none of which a test "
+             "reads:\n"
+             "// S_in and S_out from random homography warps (sharp, degraded, tilted, tilted and degraded\n"
+             "// in turn) of\n//  ";
+        for (const std::string& name : images) f << " " << name;
+        if (realInSamples) {
+            f << ",\n// and the real pairs (labelled by a robust F)\n//  ";
+            for (const auto& p : beem::priorTrainingRealPairs()) f << " " << p.first << "/" << p.second;
+        }
+        f << ";\n// P_om from the unrelated pairs\n//  ";
+        for (const auto& p : beem::priorTrainingUnrelatedPairs()) f << " " << p.first << "/" << p.second;
+        f << ".\n// Do not edit; run the tool again.\n";
+        f << "const char* const kDefaultPriorTrainingImages[] = {";
+        const std::vector<std::string> all = beem::priorTrainingImages();
+        for (size_t i = 0; i < all.size(); i++) f << (i % 6 ? " " : "\n    ") << '"' << all[i] << "\",";
+        f << "\n};\n";
         writeArray(f, "kDefaultInlierRatios", prior.inlierSamples());
         writeArray(f, "kDefaultOutlierRatios", prior.outlierSamples());
         writeArray(f, "kDefaultOutlierSupportFractions", support.samples());

@@ -22,6 +22,11 @@ Ptr<RatioPrior> RatioPrior::createDefault() {
     return prior;
 }
 
+std::vector<String> RatioPrior::defaultTrainingImages() {
+    return std::vector<String>(std::begin(kDefaultPriorTrainingImages),
+                               std::end(kDefaultPriorTrainingImages));
+}
+
 Ptr<OutlierSupportDistribution> OutlierSupportDistribution::createDefault() {
     static const Ptr<OutlierSupportDistribution> pom =
         makePtr<OutlierSupportDistribution>(toVector(kDefaultOutlierSupportFractions));

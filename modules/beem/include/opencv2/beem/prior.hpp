@@ -76,6 +76,9 @@ public:
     InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                   bool adaptScale) const;
 
+    /** The image files (of Debian's opencv-doc) that the default priors were learned from. */
+    static std::vector<String> defaultTrainingImages();
+
     /** P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold and
         both densities conditioned on that. */
     double inlierProbability(double r, double alpha, double scale = 1, double ratioThreshold = 1) const;
