@@ -82,6 +82,14 @@ std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewC
     return runs;
 }
 
+std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed,
+                                     double trueInlierRate) {
+    std::vector<MethodRun> runs = runAllMethods(sceneSet, usable, seed);
+    accuracyTable().addInlierRateError(sceneSet,
+                                       std::abs(runs[METHOD_BEEM].estimatedInlierRate - trueInlierRate));
+    return runs;
+}
+
 void expectBeemNotBehindUsac(const std::string& sceneSet, double points) {
     const EvaluationTable& table = accuracyTable();
     const double beem = table.successRate(sceneSet, METHOD_BEEM);
@@ -143,6 +151,63 @@ const TwoViewCase& aloeCase() {
 const ChessboardRig& chessboardRig() {
     static const ChessboardRig rig = calibrateChessboardRig(sampleDataDir());
     return rig;
+}
+
+namespace {
+
+double inlierRateOf(const TwoViewCase& c, const std::vector<uchar>& ambiguous, double ratioThreshold) {
+    int in = 0, out = 0;
+    for (size_t i = 0; i < c.ratios.size(); i++) {
+        if (c.ratios[i] > ratioThreshold || (!ambiguous.empty() && ambiguous[i])) continue;
+        (c.labels[i] != LABEL_OUTLIER ? in : out)++;
+    }
+    return in + out ? (double)in / (in + out) : 0;
+}
+
+std::vector<LabelledRealCase> makeLabelledTestCases(bool degraded) {
+    std::vector<LabelledRealCase> out;
+    RNG rng(degraded ? 1401 : 0);
+    const int copies = degraded ? 2 : 1;
+    const auto add = [&out](const std::string& kind, const std::string& name, const Degradation& d,
+                            const TwoViewCase& c, const std::vector<uchar>& ambiguous) {
+        LabelledRealCase r;
+        r.kind = kind;
+        r.name = name + (d.isNone() ? "" : " (" + d.describe() + ")");
+        r.c = c;
+        r.ambiguous = ambiguous;
+        r.inlierRate = inlierRateOf(c, ambiguous, 0.8);
+        out.push_back(r);
+    };
+    for (int k = 0; k < copies; k++) {
+        std::vector<uchar> ambiguous;
+        const Degradation d = degraded ? drawDegradation(rng) : Degradation();
+        add("aloe", "aloe", d, makeAloeCase(sampleDataDir(), 0.5, d, &ambiguous), ambiguous);
+    }
+    const ChessboardRig& rig = chessboardRig();
+    for (size_t p = 0; p < rig.pairs.size(); p++)
+        for (int k = 0; k < copies; k++) {
+            std::vector<uchar> ambiguous;
+            const Degradation d = degraded ? drawDegradation(rng) : Degradation();
+            const TwoViewCase c = makeChessboardCase(rig, p, 1.5, d, &ambiguous);
+            add("chessboard", c.image1, d, c, ambiguous);
+        }
+    for (int k = 0; k < copies; k++) {
+        std::vector<uchar> ambiguous;
+        const Degradation d = degraded ? drawDegradation(rng) : Degradation();
+        add("graf", "graf", d, makeGrafCase(sampleDataDir(), d, &ambiguous), ambiguous);
+    }
+    return out;
+}
+
+}  // namespace
+
+const std::vector<LabelledRealCase>& labelledTestCases(bool degraded) {
+    if (degraded) {
+        static const std::vector<LabelledRealCase> copies = makeLabelledTestCases(true);
+        return copies;
+    }
+    static const std::vector<LabelledRealCase> clean = makeLabelledTestCases(false);
+    return clean;
 }
 
 }  // namespace opencv_test

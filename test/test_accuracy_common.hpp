@@ -22,6 +22,9 @@ EvaluationTable& accuracyTable();
     accuracyTable() under @p sceneSet and checks BEEM's result with expectValidBeemResult.
     @return the runs, indexed by EvaluatedMethod. */
 std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed);
+/** runAllMethods, and |alpha-hat - @p trueInlierRate| of BEEM's run added to the table. */
+std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed,
+                                     double trueInlierRate);
 
 /** A result of findFundamentalMatBEEM on @p c: without a model the mask is empty of inliers; with
     one, F is 3x3 CV_64F of rank 2 and its mask holds exactly the usable correspondences (ratio <=
@@ -50,6 +53,21 @@ void saveCaseIfRequested(const std::string& sceneSet, int index, const TwoViewCa
 /** The real cases, made on first use and kept for the rest of the run. */
 const TwoViewCase& aloeCase();
 const ChessboardRig& chessboardRig();
+
+/** @brief A labelled real test pair: the case (all its matches), which of them its labelling left
+ambiguous, and its inlier rate. */
+struct LabelledRealCase {
+    std::string name;  //!< e.g. "left03.jpg (x0.54, blur 1.3, noise 5.1, JPEG 38)"
+    std::string kind;  //!< "aloe", "chessboard" or "graf" (a plane: no F, not in the accuracy table)
+    TwoViewCase c;
+    std::vector<uchar> ambiguous;
+    double inlierRate = 0;  //!< labelled inliers among the matches with ratio <= 0.8, ambiguous left out
+};
+
+/** The labelled test pairs the default prior never saw: aloe, the chessboard rig's pairs, graf1 /
+    graf3; with @p degraded, two copies of each with image 2 degraded (drawDegradation, seed 1401).
+    Made on first use. */
+const std::vector<LabelledRealCase>& labelledTestCases(bool degraded);
 
 }  // namespace opencv_test
 

@@ -27,8 +27,12 @@ TEST(BEEM_Accuracy_Real, aloe_recall_of_ground_truth_inliers) {
     ASSERT_GT(inliers, 500) << full.description;
     const std::string name = "aloe, SIFT at 1/2 scale, GT disparity (" + usableSummary({usable}) + ")";
     saveCaseIfRequested(name, 0, usable);
+    // alpha from the same matches labelled with their ambiguous ones set apart (labelledTestCases).
+    const LabelledRealCase& labelled = labelledTestCases(false).front();
+    ASSERT_EQ("aloe", labelled.kind);
+    ASSERT_EQ(full.ratios, labelled.c.ratios);
     for (int seed = 0; seed < 3; seed++) {
-        const std::vector<MethodRun> runs = runAllMethods(name, usable, seed);
+        const std::vector<MethodRun> runs = runAllMethods(name, usable, seed, labelled.inlierRate);
         ASSERT_FALSE(runs[METHOD_BEEM].F.empty()) << "seed " << seed;
         const double recall = (double)countLabelled(usable, runs[METHOD_BEEM].mask) / inliers;
         EXPECT_GE(recall, 0.9) << "seed " << seed << ": " << full.description;
@@ -47,8 +51,13 @@ const CornerErrors& chessboardCornerErrors() {
     static const CornerErrors errors = [] {
         const ChessboardRig& rig = chessboardRig();
         std::vector<TwoViewCase> cases;
-        for (size_t k = 0; k < rig.pairs.size(); k++)
-            cases.push_back(usableSubset(makeChessboardCase(rig, k)));
+        std::vector<double> rates;
+        for (const LabelledRealCase& l : labelledTestCases(false))
+            if (l.kind == "chessboard") {
+                cases.push_back(usableSubset(l.c));  // makeChessboardCase(rig, k), k in order
+                rates.push_back(l.inlierRate);
+            }
+        CV_Assert(cases.size() == rig.pairs.size());
         CornerErrors e;
         e.sceneSet =
             format("chessboard rig, %zu pairs, undistorted (%s)", cases.size(), usableSummary(cases).c_str());
@@ -56,7 +65,7 @@ const CornerErrors& chessboardCornerErrors() {
         for (size_t k = 0; k < cases.size(); k++) {
             saveCaseIfRequested(e.sceneSet, (int)k, cases[k]);
             for (int seed = 0; seed < 3; seed++) {
-                const std::vector<MethodRun> runs = runAllMethods(e.sceneSet, cases[k], seed);
+                const std::vector<MethodRun> runs = runAllMethods(e.sceneSet, cases[k], seed, rates[k]);
                 for (int m = 0; m < METHOD_COUNT; m++)
                     e.perMethod[m].push_back(rmsSymmetricEpipolarDistance(runs[m].F, rig.pairs[k].corners1,
                                                                           rig.pairs[k].corners2));
@@ -136,7 +145,7 @@ int modelsOnUnrelatedPair(const std::string& image1, const std::string& image2, 
     saveCaseIfRequested(name, 0, usable);
     int models = 0;
     for (int seed = 0; seed < seeds; seed++) {
-        const std::vector<MethodRun> runs = runAllMethods(name, usable, seed);
+        const std::vector<MethodRun> runs = runAllMethods(name, usable, seed, 0.0);
         models += !runs[METHOD_BEEM].F.empty();
     }
     return models;
@@ -160,6 +169,31 @@ TEST(BEEM_Accuracy_Real, unrelated_pair_with_more_chance_matches) {
     EXPECT_EQ(0, modelsOnUnrelatedPair("graf1.png", "left01.jpg", 1, seeds, name)) << name;
     expectBeemNotBehindUsac(name);
     EXPECT_EQ(0, modelsOnUnrelatedPair("left01.jpg", "graf1.png", 1, seeds, name)) << name;
+}
+
+// The test pairs with image 2 degraded (labelledTestCases(true): rescale 0.5-0.7, blur 1-2, noise
+// 3-8, JPEG 30-60, two copies of each pair), one seed per copy: a row of the table per set. graf is
+// a plane and does not determine F: its copies are only in BEEM_Prior_Real.
+TEST(BEEM_Accuracy_Real, degraded_copies) {
+    std::vector<const LabelledRealCase*> aloe, board;
+    for (const LabelledRealCase& l : labelledTestCases(true)) (l.kind == "aloe" ? aloe : board).push_back(&l);
+    board.erase(std::remove_if(board.begin(), board.end(),
+                               [](const LabelledRealCase* l) { return l->kind != "chessboard"; }),
+                board.end());
+    ASSERT_FALSE(aloe.empty());
+    ASSERT_FALSE(board.empty());
+    for (const auto* set : {&aloe, &board}) {
+        std::vector<TwoViewCase> usable;
+        for (const LabelledRealCase* l : *set) usable.push_back(usableSubset(l->c));
+        const std::string name =
+            format("%s, image 2 degraded, %zu copies (%s)", set == &aloe ? "aloe" : "chessboard rig",
+                   usable.size(), usableSummary(usable).c_str());
+        for (size_t k = 0; k < usable.size(); k++) {
+            saveCaseIfRequested(name, (int)k, usable[k]);
+            runAllMethods(name, usable[k], (int)k, (*set)[k]->inlierRate);
+        }
+        expectBeemNotBehindUsac(name);
+    }
 }
 
 }  // namespace

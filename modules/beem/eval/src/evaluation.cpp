@@ -116,6 +116,7 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         tm.stop();
         mask.copyTo(run.mask);
         run.iterations = report.iterations;
+        run.estimatedInlierRate = report.estimatedInlierRate;
         run.milliseconds = tm.getTimeMilli();
         return run;
     }
@@ -176,6 +177,22 @@ CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run) {
     return s;
 }
 
+void EvaluationTable::addInlierRateError(const std::string& sceneSet, double absoluteError) {
+    if (!cells_.count(sceneSet)) {
+        order_.push_back(sceneSet);
+        cells_[sceneSet];
+    }
+    rateErrors_[sceneSet].push_back(absoluteError);
+}
+
+double EvaluationTable::meanInlierRateError(const std::string& sceneSet) const {
+    const auto it = rateErrors_.find(sceneSet);
+    if (it == rateErrors_.end() || it->second.empty()) return -1;
+    double sum = 0;
+    for (double e : it->second) sum += e;
+    return sum / it->second.size();
+}
+
 void EvaluationTable::add(const std::string& sceneSet, int method, const CaseScore& score,
                           double milliseconds) {
     if (!cells_.count(sceneSet)) order_.push_back(sceneSet);
@@ -211,8 +228,8 @@ void EvaluationTable::print(std::ostream& out) const {
     const std::streamsize precision = out.precision();
     out << "| scene set | method | runs | success | accepted | inliers | non-deg. inliers | median inlier "
            "err (px) "
-           "| median ms |\n"
-        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+           "| median ms | mean abs alpha-hat err |\n"
+        << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const std::string& set : order_)
         for (const auto& entry : cells_.at(set)) {
             const Cell& c = entry.second;
@@ -220,7 +237,13 @@ void EvaluationTable::print(std::ostream& out) const {
                 << std::setprecision(0) << 100.0 * c.successes / c.runs << "% | " << std::setprecision(1)
                 << c.accepted / c.runs << " | " << c.inliers / c.runs << " | " << c.nonDegenerate / c.runs
                 << " | " << std::setprecision(2) << median(c.errors) << " | " << std::setprecision(3)
-                << median(c.times) << " |\n";
+                << median(c.times) << " | ";
+            const double rateError = entry.first == METHOD_BEEM ? meanInlierRateError(set) : -1;
+            if (rateError >= 0)
+                out << rateError;
+            else
+                out << "-";
+            out << " |\n";
         }
     out.flags(flags);
     out.precision(precision);

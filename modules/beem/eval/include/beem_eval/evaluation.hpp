@@ -42,7 +42,8 @@ struct MethodRun {
     Mat F;
     Mat mask;
     double milliseconds = 0;
-    int iterations = -1;  //!< samples drawn (BEEM only; -1 otherwise)
+    int iterations = -1;              //!< samples drawn (BEEM only; -1 otherwise)
+    double estimatedInlierRate = -1;  //!< BEEMReport::estimatedInlierRate (BEEM only; -1 otherwise)
 };
 
 /** @brief The point correspondences a cv::findFundamentalMat method is given: the keypoint centres
@@ -81,11 +82,17 @@ CaseScore scoreRun(const TwoViewCase& c, const MethodRun& run);
 TwoViewCase usableSubset(const TwoViewCase& c, double ratioThreshold = 0.8);
 
 /** @brief Per scene set and method: success rate, mean accepted correspondences, mean inliers and
-    non-degenerate inliers found, median (over runs) of the median inlier error and median time;
+    non-degenerate inliers found, median (over runs) of the median inlier error and median time,
+    and for BEEM the mean |alpha-hat - alpha| where the inlier rate alpha is known;
     printed as one Markdown table, scene sets in the order they were first added. */
 class EvaluationTable {
 public:
     void add(const std::string& sceneSet, int method, const CaseScore& score, double milliseconds);
+    /** Records |alpha-hat - alpha| of one BEEM run on @p sceneSet: the table's last column, mean
+        over the runs, in the BEEM row ("-" where none was recorded). */
+    void addInlierRateError(const std::string& sceneSet, double absoluteError);
+    /** Mean of the recorded inlier-rate errors of a scene set; -1 if none. */
+    double meanInlierRateError(const std::string& sceneSet) const;
     /** Success rate in [0, 1] of a method on a scene set; -1 if no run was added. */
     double successRate(const std::string& sceneSet, int method) const;
     double medianMilliseconds(const std::string& sceneSet, int method) const;
@@ -100,6 +107,7 @@ private:
     };
     std::vector<std::string> order_;
     std::map<std::string, std::map<int, Cell>> cells_;
+    std::map<std::string, std::vector<double>> rateErrors_;
 };
 
 }  // namespace beem
