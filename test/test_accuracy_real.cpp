@@ -117,8 +117,8 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 }
 
 // The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
-// no fewer runs than the best USAC flag's. Not met yet (measured: BEEM 30 of 39, USAC_DEFAULT 33,
-// USAC_ACCURATE, USAC_MAGSAC and USAC_FAST 30), hence disabled; run it with
+// no fewer runs than the best USAC flag's. Not met yet (measured with the prior of issue #14: BEEM
+// 33 of 39, USAC_DEFAULT 33, USAC_ACCURATE, USAC_MAGSAC and USAC_FAST 30), hence disabled; run it with
 // --gtest_also_run_disabled_tests.
 TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
     const CornerErrors& errors = chessboardCornerErrors();

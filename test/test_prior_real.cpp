@@ -77,7 +77,7 @@ TEST(BEEM_Prior_Real, estimate_is_the_reports) {
 }
 
 // Issue #14's bar for sharp real pairs, mean |alpha-hat - alpha| <= 0.05, is not met (measured
-// 0.118: the chessboard pairs 0.119, over by 0.08 on average, graf 0.16 under; aloe 0.06 over), hence
+// 0.118: the chessboard pairs 0.119, over by 0.10 on average, graf 0.16 under; aloe 0.06 over), hence
 // disabled; run it with --gtest_also_run_disabled_tests. On the training warps the same fit's
 // error is 0.035 on sharp warps and 0.06 on the real training pairs (doc/priors.md).
 TEST(BEEM_Prior_Real, DISABLED_inlier_rate_of_clean_test_pairs) {
