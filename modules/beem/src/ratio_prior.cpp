@@ -94,6 +94,15 @@ double empiricalCdf(const std::vector<float>& sorted, const std::vector<int>& ce
     return (double)count / sorted.size();
 }
 
+// The ratios a fit uses: those at or below the threshold.
+std::vector<float> ratiosUsed(const std::vector<float>& ratios, double ratioThreshold) {
+    std::vector<float> used;
+    used.reserve(ratios.size());
+    for (float r : ratios)
+        if (r <= ratioThreshold) used.push_back(r);
+    return used;
+}
+
 std::vector<float> readSample(const FileNode& node, const char* name) {
     if (node.empty()) CV_Error_(Error::StsParseError, ("RatioPrior: node '%s' is missing", name));
     std::vector<float> v;
@@ -180,10 +189,7 @@ std::vector<double> RatioPrior::inlierProbabilities(const std::vector<float>& ra
 InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double ratioThreshold,
                                         int cdfPoints, bool adaptScale) const {
     CV_Assert(cdfPoints >= 1 && ratioThreshold > 0 && ratioThreshold <= 1);
-    std::vector<float> used;
-    used.reserve(ratios.size());
-    for (float r : ratios)
-        if (r <= ratioThreshold) used.push_back(r);
+    std::vector<float> used = ratiosUsed(ratios, ratioThreshold);
     InlierRateFit best;
     if (used.empty()) return best;
     std::sort(used.begin(), used.end());
@@ -258,14 +264,11 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
 InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold,
                                           int cdfPoints, bool adaptScale) const {
     CV_Assert(cdfPoints >= 1 && ratioThreshold > 0 && ratioThreshold <= 1);
-    std::vector<float> used;
-    used.reserve(ratios.size());
-    for (float r : ratios)
-        if (r <= ratioThreshold) used.push_back(r);
+    std::vector<float> used = ratiosUsed(ratios, ratioThreshold);
     InlierRateFit best;
     if (used.empty()) return best;
-    // The ratios binned at 1/250 of the threshold, a fifth of the smallest KDE bandwidth: the
-    // likelihood costs the same for any number of correspondences.
+    // The ratios binned at 1/250 of the threshold (0.0032 at 0.8, under the smallest KDE bandwidth,
+    // 0.005): the likelihood costs the same for any number of correspondences.
     const int bins = 250;
     std::vector<double> count(bins, 0.0);
     for (float r : used) count[std::min(bins - 1, (int)(r / ratioThreshold * bins))] += 1;
