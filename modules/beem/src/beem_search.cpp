@@ -29,11 +29,13 @@ double sprtBadFraction(int n) {
 
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
                        const std::vector<double>& inlierProbability, const BEEMParams& params,
-                       const OutlierSupportDistribution& pom)
+                       const OutlierSupportDistribution& pom, bool pointSamples)
     : corr_(corr),
       pin_(inlierProbability),
       params_(params),
       pom_(pom),
+      pointSamples_(pointSamples),
+      sampleSize_(pointSamples ? 7 : 2),
       scorer_(corr, params.threshold),
       degeneracy_(corr, params.threshold) {}
 
@@ -60,7 +62,9 @@ double BEEMSearch::sharedWithBest(const std::vector<int>& support) const {
 }
 
 int BEEMSearch::drawLocalSample(RNG& rng, int bestSize, double quality, std::vector<int>& sample) {
-    const int k = std::min(bestSize / 2, params_.maxInnerSample - 1);
+    int k = std::min(bestSize / 2, params_.maxInnerSample - 1);
+    // Point samples: six and the extra at least, the seven-point minimum.
+    if (pointSamples_) k = std::min(std::max(k, 6), bestSize);
     sample.clear();
     best_.draw(rng, k, sample);
     if (quality < 1.0) {
@@ -79,7 +83,7 @@ Model BEEMSearch::run(BEEMReport& report) {
     all_.reset(everyone, pin_);
 
     Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement,
-                              params_.exploitSetsOnce, params_.exploitationRestartGain);
+                              params_.exploitSetsOnce, params_.exploitationRestartGain, pointSamples_);
     BEEMTermination termination(n);
     Model best, candidate;
     std::vector<int> sample, members;
@@ -92,11 +96,12 @@ Model BEEMSearch::run(BEEMReport& report) {
     SupportShape shape;
     report.stopReason = BEEMReport::STOP_MAX_ITERATIONS;
     const double logFailure = std::log(1.0 - params_.confidence);
-    // Eq. (1) for 2-SIFT samples: the global samples after which one of them was drawn from a
-    // support of this size with probability BEEMParams::confidence.
-    const auto ransacBound = [n, logFailure](size_t support) {
+    // Eq. (1) for 2-SIFT samples (or seven-point ones): the global samples after which one of them
+    // was drawn from a support of this size with probability BEEMParams::confidence.
+    const int sampleSize = sampleSize_;
+    const auto ransacBound = [n, logFailure, sampleSize](size_t support) {
         const double w = (double)support / n;
-        return w < 1 ? logFailure / std::log(1.0 - w * w) : 0.0;
+        return w < 1 ? logFailure / std::log(1.0 - (sampleSize == 2 ? w * w : std::pow(w, sampleSize))) : 0.0;
     };
     // The same bound for samples drawn by P_in, as global exploration draws them: w is the share
     // of the P_in mass that the support holds.
@@ -106,19 +111,24 @@ Model BEEMSearch::run(BEEMReport& report) {
         double mass = 0;
         for (int i : support) mass += pin_[i];
         const double w = allMass > 0 ? mass / allMass : 1.0;
-        return w < 1 ? logFailure / std::log(1.0 - w * w) : 0.0;
+        return w < 1 ? logFailure / std::log(1.0 - (sampleSize == 2 ? w * w : std::pow(w, sampleSize))) : 0.0;
     };
     const double badFraction = sprtBadFraction(n);
 
     while (report.iterations < params_.maxIterations) {
         // Model quality estimation chooses the state: local exploration with probability P_q;
         // global exploration while a non-degenerate S_best at P_q = 1 is being confirmed.
-        const bool confirming = params_.sweepIfDegenerate && quality >= 1.0 && !shape.degenerate;
-        const bool local = !confirming && best.support.size() >= 2 && rng.uniform(0.0, 1.0) < quality;
+        // Point samples confirm a degenerate S_best by global exploration as well: local
+        // exploration's sample, six or more of S_best and one other point, cannot leave a plane that
+        // holds the six (F is then a one-parameter family), where a 2-SIFT extra's four points can.
+        const bool confirming =
+            params_.sweepIfDegenerate && quality >= 1.0 && (!shape.degenerate || pointSamples_);
+        const size_t minLocal = pointSamples_ ? 6 : 2;
+        const bool local = !confirming && best.support.size() >= minLocal && rng.uniform(0.0, 1.0) < quality;
         sample.clear();
         int extra = -1;
         if (!local) {
-            all_.draw(rng, 2, sample);
+            all_.draw(rng, sampleSize_, sample);
             report.globalExplorations++;
         } else {
             if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
@@ -130,7 +140,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         }
         report.iterations++;
         Eigen::Matrix3d F[3];
-        const int count = modelFromSample(corr_, sample, extra, buffer, F);
+        const int count = modelFromSample(corr_, sample, extra, buffer, F, pointSamples_);
 
         // Each state sends a hypothesis to exploitation only when its support is the largest found
         // in that state (Algorithm 1). Once S_best is trusted (P_q = 1), a local hypothesis whose
@@ -182,7 +192,12 @@ Model BEEMSearch::run(BEEMReport& report) {
         const int bestSize = (int)best.support.size();
         if (bestSize != pomSupport) {
             pomSupport = bestSize;
-            pomOfBest = bestModelPom(pom_, bestSize, n, params_.outlierSupportLimit);
+            // Point samples: the support beyond the seven sample members.
+            pomOfBest = !pointSamples_ ? bestModelPom(pom_, bestSize, n, params_.outlierSupportLimit)
+                        : n <= sampleSize_ || bestSize <= sampleSize_
+                            ? 0.0
+                            : pom_.supportCdf(bestSize - 1 - sampleSize_, n - sampleSize_,
+                                              params_.outlierSupportLimit);
         }
         quality = modelQuality(pomOfBest, report.globalExplorations + report.localExplorations);
         termination.update(updated, quality, (int)best.support.size());

@@ -16,11 +16,21 @@ namespace detail {
     Section VI or the iteration cap. With BEEMParams::sweepIfDegenerate, a non-degenerate S_best at
     P_q = 1 (SupportDegeneracy) is confirmed by global samples up to eq. (1)'s bound instead of the
     final sweep. C must be in a random order: the sequential test of local
-    hypotheses reads it front to back as a random sample. */
+    hypotheses reads it front to back as a random sample.
+
+    With @p pointSamples the correspondences are points (their three extra points are the centre,
+    their extra threshold the centre's, so the four-point test is the centre test): global
+    exploration draws seven (seven-point), local exploration max(6, min(|S_best| / 2, N_F - 1)) of
+    S_best plus the extra (its centre only; S_best needs six members), exploitation's inner samples
+    at least seven; eq. (1)'s bounds use w^7, and P_om counts the support beyond the seven sample
+    members (@p pom should then hold the paper's limit alone: the learned chance supports are
+    2-SIFT ones). With BEEMParams::sweepIfDegenerate, a degenerate S_best at P_q = 1 is confirmed by
+    global samples too (until Algorithm 1's count of samples without update): six coplanar points
+    and one other leave F a one-parameter family, so the local sweep cannot leave a plane. */
 class BEEMSearch {
 public:
     BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
-               const BEEMParams& params, const OutlierSupportDistribution& pom);
+               const BEEMParams& params, const OutlierSupportDistribution& pom, bool pointSamples = false);
     /** Returns the best model; fills the search fields of @p report. */
     Model run(BEEMReport& report);
 
@@ -37,6 +47,8 @@ private:
     const std::vector<double>& pin_;
     const BEEMParams& params_;
     const OutlierSupportDistribution& pom_;
+    const bool pointSamples_;
+    const int sampleSize_;  // of global exploration: 2 (2-SIFT) or 7 (seven-point)
     SupportScorer scorer_;
     SupportDegeneracy degeneracy_;
     WeightedSampler all_, best_, outside_;

@@ -42,7 +42,7 @@ Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
 
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
-                      Eigen::Matrix3d& F, std::vector<int>& inliers) {
+                      Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints) {
     const double thr2 = threshold * threshold;
     std::vector<PointPair> centres(corr.size());
     for (size_t i = 0; i < corr.size(); i++)
@@ -86,7 +86,7 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     // The four points of each member pin down F where the centres alone cannot (a small or
     // clustered support); a large support that spans the scene does not need them, and with four
     // times the points that fit was a quarter of the refinement's cost at |C| = 8871.
-    if (!wellSpread || support.size() < kWellPosedSupport) {
+    if (siftPoints && (!wellSpread || support.size() < kWellPosedSupport)) {
         pts.clear();
         for (int i : support)
             for (int k = 0; k < 4; k++)

@@ -15,7 +15,8 @@ namespace detail {
 /** The returned model. Three rank-2 starts: the search's model projected to rank 2, the
     normalized eight-point fit on the centres of @p support, and the fit on all four points of each
     member (the only well-posed one when the support is small or clustered, as it is at low inlier
-    rates; left out when the support has 64 members or more and is @p wellSpread, not degenerate). The start
+    rates; left out when the support has 64 members or more and is @p wellSpread, not degenerate, and
+    always left out without @p siftPoints: point correspondences have no extra points). The start
    with the lowest truncated Sampson cost over all centres is kept, then at most @p iterations rounds of
    Sampson-weighted least squares (IRLS) on the centres within
     @p threshold, the inlier set being re-evaluated after each round; they stop when a round does
@@ -23,7 +24,7 @@ namespace detail {
     rank-2 model could be fitted. @p inliers: indices into @p corr. */
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
-                      Eigen::Matrix3d& F, std::vector<int>& inliers);
+                      Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints = true);
 
 }  // namespace detail
 }  // namespace beem

@@ -24,9 +24,16 @@ void setCentresAndExtra(const std::vector<SiftCorrespondence>& corr, const std::
 }  // namespace
 
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
-                    std::vector<PointPair>& buffer, Eigen::Matrix3d F[3]) {
+                    std::vector<PointPair>& buffer, Eigen::Matrix3d F[3], bool pointSamples) {
     buffer.clear();
     const int size = (int)sample.size() + (extra >= 0 ? 1 : 0);
+    if (pointSamples) {
+        if (size < 7) return 0;
+        for (int i : sample) addCentre(corr[i], buffer);
+        if (extra >= 0) addCentre(corr[extra], buffer);
+        if (size == 7) return fundamental7pt(buffer.data(), F);
+        return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
+    }
     if (size < 2) return 0;
     if (size < 7) {
         for (int i : sample) addFour(corr[i], buffer);
@@ -43,9 +50,10 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
 }
 
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
-                     SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
+                     SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F,
+                     bool pointSamples) {
     buffer.clear();
-    if (support.size() < 2) return 0;
+    if (support.size() < 2 || (pointSamples && support.size() < 8)) return 0;
     if (support.size() < 8) {
         for (int i : support) addFour(corr[i], buffer);
         return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);

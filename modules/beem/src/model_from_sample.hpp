@@ -17,15 +17,19 @@ namespace detail {
     2 <= |S| < 7: normalized eight-point on the four points of each, without the rank-2 constraint
     (2-SIFT-NSC); |S| = 7: seven-point on the centres; |S| > 7: normalized eight-point on the centres.
     @p extra, when >= 0, is local exploration's correspondence from outside S_best: it belongs to S
-    and always contributes its four points. Returns the number of models written to @p F (0..3). */
+    and always contributes its four points. Returns the number of models written to @p F (0..3).
+    With @p pointSamples (point correspondences, no SIFT points: the search's point samples), every
+    member, the extra too, contributes its centre alone: |S| = 7 seven-point, |S| > 7 eight-point,
+    and |S| < 7 gives no model. */
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
-                    std::vector<PointPair>& buffer, Eigen::Matrix3d F[3]);
+                    std::vector<PointPair>& buffer, Eigen::Matrix3d F[3], bool pointSamples = false);
 
 /** The linear fit on a support set (increasing indices): normalized eight-point with rank 2 on the
     centres, from @p moments moved to this set, or the 2-SIFT-NSC rule when the set has fewer than
-    eight members. Returns 0 or 1. */
+    eight members (with @p pointSamples, no model then). Returns 0 or 1. */
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
-                     SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F);
+                     SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F,
+                     bool pointSamples = false);
 
 }  // namespace detail
 }  // namespace beem
