@@ -26,7 +26,8 @@ BEEMParams::BEEMParams()
       exploitationRestartGain(0.01) {}
 
 BEEMReport::BEEMReport()
-    : iterations(0),
+    : sampleKind(SAMPLE_2SIFT),
+      iterations(0),
       globalExplorations(0),
       localExplorations(0),
       exploitations(0),
@@ -139,70 +140,95 @@ void writeMask(OutputArray mask, size_t n, const std::vector<int>& usedIndex,
 
 }  // namespace
 
-Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
-                           InputArray ratiosArray, OutputArray mask, const BEEMParams& params,
-                           BEEMReport& report) {
-    report = BEEMReport();
-    if (keypoints1.size() != keypoints2.size())
-        CV_Error_(Error::StsUnmatchedSizes,
-                  ("findFundamentalMatBEEM: keypoints1 (%d) and keypoints2 (%d) must have "
-                   "the same size",
-                   (int)keypoints1.size(), (int)keypoints2.size()));
-    const size_t n = keypoints1.size();
-    const std::vector<float> ratios = readRatios(ratiosArray, n);
-    checkKeypoints(keypoints1, "keypoints1");
-    checkKeypoints(keypoints2, "keypoints2");
-    checkParams(params);
+namespace {
 
-    const Ptr<beem::RatioPrior> prior =
-        params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
-    const Ptr<beem::OutlierSupportDistribution> pom =
-        params.outlierSupport ? params.outlierSupport : beem::OutlierSupportDistribution::createDefault();
+// A keypoint without orientation (OpenCV's angle -1) or size has no SIFT points.
+bool hasSiftPoints(const KeyPoint& k) { return k.angle >= 0 && k.size > 0; }
 
-    // C: the correspondences under the ratio threshold, with their four points and P_in, in an
-    // order drawn from the seed, so that the search's sequential test can read C front to back as
-    // a random sample (input order is often spatial: detectors emit keypoints by position).
+// A point correspondence in the scorer's form: the three extra points are the centre and share its
+// threshold, so that the four-point test is the centre test.
+beem::detail::SiftCorrespondence makePointCorrespondence(const Point2d& p1, const Point2d& p2,
+                                                         double threshold) {
+    beem::detail::SiftCorrespondence c;
+    for (int k = 0; k < 4; k++) {
+        c.x1[k] = p1.x;
+        c.y1[k] = p1.y;
+        c.x2[k] = p2.x;
+        c.y2[k] = p2.y;
+    }
+    c.offThreshold2 = threshold * threshold;
+    return c;
+}
+
+// The used correspondences (ratio <= ratioThreshold; all of them without ratios), in an order drawn
+// from the seed, so that the search's sequential test can read C front to back as a random sample
+// (input order is often spatial: detectors emit keypoints by position).
+std::vector<int> usedCorrespondences(const std::vector<float>& ratios, bool haveRatios, size_t n,
+                                     const BEEMParams& params) {
     std::vector<int> usedIndex;
     for (size_t i = 0; i < n; i++)
-        if (ratios[i] <= params.ratioThreshold) usedIndex.push_back((int)i);
+        if (!haveRatios || ratios[i] <= params.ratioThreshold) usedIndex.push_back((int)i);
     RNG orderRng((uint64)(int64)params.randomSeed ^ 0x9e3779b97f4a7c15ULL);
     for (size_t j = 0; j + 1 < usedIndex.size(); j++)
         std::swap(usedIndex[j], usedIndex[j + orderRng.uniform(0, (int)(usedIndex.size() - j))]);
+    return usedIndex;
+}
+
+// Milliseconds since the last call, for the stage times of the report.
+struct Lap {
     int64 tick = getTickCount();
-    // Milliseconds since the last call, for the stage times of the report.
-    const auto lap = [&tick]() {
+    double operator()() {
         const int64 now = getTickCount();
         const double ms = 1000.0 * (double)(now - tick) / getTickFrequency();
         tick = now;
         return ms;
-    };
-    std::vector<beem::detail::SiftCorrespondence> corr;
-    corr.reserve(usedIndex.size());
-    for (int i : usedIndex)
-        corr.push_back(beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i], params.threshold,
-                                                            params.pointOffset));
-    report.usedCorrespondences = (int)corr.size();
-    report.pointsTime = lap();
+    }
+};
 
-    const beem::InlierRateFit fit =
-        prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
-    report.estimatedInlierRate = fit.alpha;
-    report.priorScale = fit.scale;
-    report.priorFitResidual = fit.residual;
+/** The prior, the search and the final refit on C (@p corr, @p usedIndex into the input of @p n
+    correspondences). Without @p havePrior (no ratios), every P_in is equal. */
+Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const std::vector<int>& usedIndex,
+             size_t n, const std::vector<float>& ratios, bool havePrior, bool pointSamples,
+             const BEEMParams& params, Lap& lap, OutputArray mask, BEEMReport& report) {
+    report.sampleKind = pointSamples ? BEEMReport::SAMPLE_POINTS : BEEMReport::SAMPLE_2SIFT;
+    report.usedCorrespondences = (int)corr.size();
+    const Ptr<beem::RatioPrior> prior =
+        params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
+    // The learned P_om is of chance supports of 2-SIFT hypotheses; point samples use the paper's
+    // limit alone (a distribution without samples).
+    const Ptr<beem::OutlierSupportDistribution> pom =
+        pointSamples            ? makePtr<beem::OutlierSupportDistribution>(std::vector<float>())
+        : params.outlierSupport ? params.outlierSupport
+                                : beem::OutlierSupportDistribution::createDefault();
+
+    beem::InlierRateFit fit;
+    if (havePrior) {
+        fit = prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
+        report.estimatedInlierRate = fit.alpha;
+        report.priorScale = fit.scale;
+        report.priorFitResidual = fit.residual;
+    } else {
+        report.estimatedInlierRate = -1;
+    }
 
     std::vector<int> inliers;
     Mat F;
-    if (corr.size() >= 2) {
-        // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors silent;
-        // the floor keeps their ordering and relative weights meaningful.
-        const double alpha = std::max(fit.alpha, params.minPriorInlierRate);
-        std::vector<float> used(corr.size());
-        for (size_t j = 0; j < corr.size(); j++) used[j] = ratios[usedIndex[j]];
-        const std::vector<double> pin =
-            prior->inlierProbabilities(used, alpha, fit.scale, params.ratioThreshold);
+    const size_t minimalSample = pointSamples ? 7 : 2;
+    if (corr.size() >= minimalSample) {
+        std::vector<double> pin;
+        if (havePrior) {
+            // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors
+            // silent; the floor keeps their ordering and relative weights meaningful.
+            const double alpha = std::max(fit.alpha, params.minPriorInlierRate);
+            std::vector<float> used(corr.size());
+            for (size_t j = 0; j < corr.size(); j++) used[j] = ratios[usedIndex[j]];
+            pin = prior->inlierProbabilities(used, alpha, fit.scale, params.ratioThreshold);
+        } else {
+            pin.assign(corr.size(), 0.5);  // no prior: every correspondence equally likely
+        }
         report.priorTime = lap();
 
-        beem::detail::BEEMSearch search(corr, pin, params, *pom);
+        beem::detail::BEEMSearch search(corr, pin, params, *pom, pointSamples);
         const beem::detail::Model best = search.run(report);
         report.searchTime = lap();
         Eigen::Matrix3d Fe;
@@ -210,7 +236,8 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
         // support; at small |C| the fraction limit of P_om admits such chance models.
         if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
             beem::detail::refineFinalModel(corr, best.F, best.support, !report.degenerateSupport,
-                                           params.threshold, params.refineIterations, Fe, inliers) &&
+                                           params.threshold, params.refineIterations, Fe, inliers,
+                                           !pointSamples) &&
             inliers.size() >= kMinimumInliers) {
             F.create(3, 3, CV_64F);
             for (int r = 0; r < 3; r++)
@@ -226,6 +253,94 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     report.inliers = (int)inliers.size();
     writeMask(mask, n, usedIndex, inliers);
     return F;
+}
+
+// N points of @p name as doubles: N x 2 or N x 1 / 1 x N 2-channel, CV_32F or CV_64F.
+std::vector<Point2d> readPoints(InputArray points, const char* name) {
+    if (points.empty()) return {};
+    Mat m = points.getMat();
+    if (m.depth() != CV_32F && m.depth() != CV_64F)
+        CV_Error_(Error::StsUnsupportedFormat,
+                  ("findFundamentalMatBEEM: %s must be CV_32F or CV_64F points", name));
+    const int count = m.checkVector(2);
+    if (count < 0)
+        CV_Error_(Error::StsBadSize,
+                  ("findFundamentalMatBEEM: %s must be N x 2, N x 1 2-channel or a vector of points, got "
+                   "%dx%d with %d channels",
+                   name, m.rows, m.cols, m.channels()));
+    Mat d;
+    m.reshape(2, count).convertTo(d, CV_64FC2);  // continuous, one point per row
+    std::vector<Point2d> out(count);
+    for (int i = 0; i < count; i++) {
+        out[i] = d.at<Point2d>(i);
+        if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y))
+            CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d] is not finite", name, i));
+    }
+    return out;
+}
+
+}  // namespace
+
+Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                           InputArray ratiosArray, OutputArray mask, const BEEMParams& params,
+                           BEEMReport& report) {
+    report = BEEMReport();
+    if (keypoints1.size() != keypoints2.size())
+        CV_Error_(Error::StsUnmatchedSizes,
+                  ("findFundamentalMatBEEM: keypoints1 (%d) and keypoints2 (%d) must have "
+                   "the same size",
+                   (int)keypoints1.size(), (int)keypoints2.size()));
+    const size_t n = keypoints1.size();
+    const std::vector<float> ratios = readRatios(ratiosArray, n);
+    checkKeypoints(keypoints1, "keypoints1");
+    checkKeypoints(keypoints2, "keypoints2");
+    checkParams(params);
+
+    // C with the four points of each correspondence; if any lacks its SIFT points (no orientation
+    // or size), the whole call runs on point samples.
+    const std::vector<int> usedIndex = usedCorrespondences(ratios, true, n, params);
+    Lap lap;
+    bool pointSamples = false;
+    for (int i : usedIndex) pointSamples |= !hasSiftPoints(keypoints1[i]) || !hasSiftPoints(keypoints2[i]);
+    std::vector<beem::detail::SiftCorrespondence> corr;
+    corr.reserve(usedIndex.size());
+    for (int i : usedIndex)
+        corr.push_back(pointSamples
+                           ? makePointCorrespondence(Point2d(keypoints1[i].pt), Point2d(keypoints2[i].pt),
+                                                     params.threshold)
+                           : beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i],
+                                                                  params.threshold, params.pointOffset));
+    report.pointsTime = lap();
+    return estimate(corr, usedIndex, n, ratios, true, pointSamples, params, lap, mask, report);
+}
+
+Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratiosArray, OutputArray mask,
+                           const BEEMParams& params, BEEMReport& report) {
+    report = BEEMReport();
+    const std::vector<Point2d> p1 = readPoints(points1, "points1");
+    const std::vector<Point2d> p2 = readPoints(points2, "points2");
+    if (p1.size() != p2.size())
+        CV_Error_(
+            Error::StsUnmatchedSizes,
+            ("findFundamentalMatBEEM: points1 (%d) and points2 (%d) must have the same number of points",
+             (int)p1.size(), (int)p2.size()));
+    const size_t n = p1.size();
+    const std::vector<float> ratios = ratiosArray.empty() ? std::vector<float>() : readRatios(ratiosArray, n);
+    checkParams(params);
+
+    const std::vector<int> usedIndex = usedCorrespondences(ratios, !ratiosArray.empty(), n, params);
+    Lap lap;
+    std::vector<beem::detail::SiftCorrespondence> corr;
+    corr.reserve(usedIndex.size());
+    for (int i : usedIndex) corr.push_back(makePointCorrespondence(p1[i], p2[i], params.threshold));
+    report.pointsTime = lap();
+    return estimate(corr, usedIndex, n, ratios, !ratiosArray.empty(), true, params, lap, mask, report);
+}
+
+Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios, OutputArray mask,
+                           const BEEMParams& params) {
+    BEEMReport report;
+    return findFundamentalMatBEEM(points1, points2, ratios, mask, params, report);
 }
 
 Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,

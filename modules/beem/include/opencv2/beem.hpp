@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
+#include <type_traits>
 
 #include "opencv2/beem/matching.hpp"
 
@@ -138,12 +139,18 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         STOP_MAX_ITERATIONS = 3,  //!< BEEMParams::maxIterations samples were drawn
         STOP_NOT_DEGENERATE = 4   //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
     };
+    enum SampleKind {
+        SAMPLE_2SIFT = 0,  //!< hypotheses from two SIFT correspondences (keypoints with size and angle)
+        SAMPLE_POINTS = 1  //!< hypotheses from seven point correspondences (points only, or keypoints
+                           //!< without orientation or size)
+    };
+    CV_PROP_RW int sampleKind;              //!< the SampleKind of the search's samples
     CV_PROP_RW int iterations;              //!< all samples drawn
     CV_PROP_RW int globalExplorations;      //!< global exploration samples (the paper's parenthesised count)
     CV_PROP_RW int localExplorations;       //!< local exploration samples
     CV_PROP_RW int exploitations;           //!< times the exploitation state was entered
     CV_PROP_RW int sprtRejections;          //!< local hypotheses rejected early by the sequential test
-    CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit
+    CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit; -1 without ratios (no prior)
     CV_PROP_RW double priorScale;           //!< scale of the inlier ratio density (1 = as learned)
     CV_PROP_RW double priorFitResidual;     //!< RMS residual of the CDF fit
     CV_PROP_RW int usedCorrespondences;     //!< |C|: correspondences with ratio <= ratioThreshold
@@ -184,6 +191,12 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
 
 Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, negative size)
 throws cv::Exception naming the argument.
+
+Keypoints without orientation or size: a correspondence whose keypoint (in either image) has
+KeyPoint::angle < 0 (OpenCV's -1, "not computed") or KeyPoint::size <= 0 has no SIFT points. If any
+used correspondence (ratio <= BEEMParams::ratioThreshold) lacks them, the whole call runs as the
+points-only overload below on the keypoint centres, with the ratios as the prior
+(BEEMReport::sampleKind = SAMPLE_POINTS); otherwise every hypothesis is a 2-SIFT one (SAMPLE_2SIFT).
 */
 CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         const std::vector<KeyPoint>& keypoints2, InputArray ratios,
@@ -202,6 +215,60 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         const std::vector<KeyPoint>& keypoints2, InputArray ratios,
                                         double threshold, double confidence, int maxIters,
                                         OutputArray mask = noArray());
+
+/** @brief Estimates the fundamental matrix from point correspondences alone with BEEM's search.
+
+The search of the keypoint overload with point samples: global exploration draws seven
+correspondences by P_in (seven-point), local exploration at least six of S_best plus one from
+outside it, exploitation's inner samples at least seven; the stopping bound of eq. (1) is for
+seven-point samples (w^7). With BEEMParams::sweepIfDegenerate, S_best at P_q = 1 is confirmed by
+global samples whether it is degenerate or not (a local sample of six coplanar points and one
+other cannot leave the plane); the search ends after Algorithm 1's |C| - |S_best| samples without
+an update of S_best, or, for an S_best that is not degenerate, at eq. (1)'s bound if that comes
+first. Consistency is the centre test (Sampson distance
+under BEEMParams::threshold). The learned P_om (BEEMParams::outlierSupport) describes chance supports of
+2-SIFT hypotheses, not of seven-point ones, and is not used: a model is trusted (P_om = 1) only once
+its support beyond its seven sample members exceeds the rate BEEMParams::outlierSupportLimit but
+for a 1/1000 binomial chance (below that, P_om is the binomial CDF at that rate). The final refit
+has no four-point start. BEEMParams::pointOffset is not used.
+
+@param points1 N points of the first image: N x 2 or N x 1 2-channel (or 1 x N 2-channel) CV_32F or
+       CV_64F, or std::vector<Point2f> / std::vector<Point2d>, as for cv::findFundamentalMat.
+@param points2 the N corresponding points of the second image, same layout.
+@param ratios optional N distance ratios as in the keypoint overload (the prior, and
+       BEEMParams::ratioThreshold applies). noArray() means no prior: every correspondence is used and
+       equally likely an inlier (BEEMReport::estimatedInlierRate = -1).
+@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model.
+@param params the parameters.
+@return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
+        fewer than seven usable correspondences or no model with support above chance.
+
+Points of different counts or of another layout or depth, ratios of another length, and non-finite
+coordinates or ratios throw cv::Exception naming the argument.
+*/
+CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
+                                        OutputArray mask = noArray(),
+                                        const BEEMParams& params = BEEMParams());
+
+/** @overload Also fills @p report (BEEMReport::sampleKind = SAMPLE_POINTS). */
+CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
+                                        OutputArray mask, const BEEMParams& params,
+                                        CV_OUT BEEMReport& report);
+
+/** @overload For cv::Mat (and cv::Mat_) points, which also convert to std::vector<KeyPoint> (through
+Mat's conversion operator) and would make the call ambiguous; forwards to the InputArray overload. */
+template <typename M, typename = typename std::enable_if<std::is_base_of<Mat, M>::value>::type>
+inline Mat findFundamentalMatBEEM(const M& points1, const M& points2, InputArray ratios,
+                                  OutputArray mask = noArray(), const BEEMParams& params = BEEMParams()) {
+    return findFundamentalMatBEEM(_InputArray(points1), _InputArray(points2), ratios, mask, params);
+}
+
+/** @overload For cv::Mat (and cv::Mat_) points; also fills @p report. */
+template <typename M, typename = typename std::enable_if<std::is_base_of<Mat, M>::value>::type>
+inline Mat findFundamentalMatBEEM(const M& points1, const M& points2, InputArray ratios, OutputArray mask,
+                                  const BEEMParams& params, BEEMReport& report) {
+    return findFundamentalMatBEEM(_InputArray(points1), _InputArray(points2), ratios, mask, params, report);
+}
 
 //! @}
 }  // namespace cv
