@@ -10,6 +10,9 @@ namespace cv {
 namespace beem {
 namespace detail {
 
+// C++11 needs the definition of a static member that is bound to a reference (std::min below).
+const int SupportScorer::kBlock;
+
 SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold)
     : n_((int)corr.size()), thr2_(threshold * threshold) {
     for (int k = 0; k < 4; k++) {
