@@ -15,7 +15,7 @@ namespace {
 // the homography's linear systems are well conditioned.
 struct NormalizedCentres {
     std::vector<double> x1, y1, x2, y2;
-    double scale2 = 1;  // pixels to the normalized units of view 2
+    double scale1 = 1, scale2 = 1;  // pixels to the normalized units of each view
 };
 
 NormalizedCentres normalizedCentres(const std::vector<SiftCorrespondence>& corr,
@@ -51,6 +51,7 @@ NormalizedCentres normalizedCentres(const std::vector<SiftCorrespondence>& corr,
         p.x2[j] *= k2;
         p.y2[j] *= k2;
     }
+    p.scale1 = k1;
     p.scale2 = k2;
     return p;
 }
@@ -106,6 +107,29 @@ void homographyInliers(const NormalizedCentres& p, const Eigen::Matrix<double, 9
         const double dv = (h(3) * x + h(4) * y + h(5)) / w - p.y2[j];
         if (du * du + dv * dv <= thr2) inliers.push_back((int)j);
     }
+}
+
+// The largest share of the correspondences whose centres lie within thr1 of one line in view 1 and
+// within thr2 of one line in view 2 (each through two of them). No four of them determine a
+// homography, yet one maps them (the points of one line onto the other), and F is not unique.
+double collinearFraction(const NormalizedCentres& p, double thr1, double thr2, double share, RNG& rng) {
+    const int m = (int)p.x1.size();
+    const int samples = (int)std::ceil(std::log(1e-3) / std::log(1 - share * share));
+    int best = 0;
+    for (int s = 0; s < samples; s++) {
+        const int a = rng.uniform(0, m), b = (a + 1 + rng.uniform(0, m - 1)) % m;
+        // Each line as n . x = c with |n| = 1.
+        const double n1x = p.y1[b] - p.y1[a], n1y = p.x1[a] - p.x1[b], n2x = p.y2[b] - p.y2[a],
+                     n2y = p.x2[a] - p.x2[b];
+        const double l1 = std::sqrt(n1x * n1x + n1y * n1y), l2 = std::sqrt(n2x * n2x + n2y * n2y);
+        if (!(l1 > 0) || !(l2 > 0)) continue;
+        int count = 0;
+        for (int j = 0; j < m; j++)
+            count += std::abs(n1x * (p.x1[j] - p.x1[a]) + n1y * (p.y1[j] - p.y1[a])) <= thr1 * l1 &&
+                     std::abs(n2x * (p.x2[j] - p.x2[a]) + n2y * (p.y2[j] - p.y2[a])) <= thr2 * l2;
+        best = std::max(best, count);
+    }
+    return (double)best / m;
 }
 
 std::vector<int> firstMembers(const std::vector<int>& support, size_t count) {
@@ -181,7 +205,8 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
             best = std::max(best, refitted.size());
         }
     }
-    return (double)best / m;
+    const double onALine = collinearFraction(p, 2 * threshold_ * p.scale1, thr, kDegenerateShare, rng);
+    return std::max((double)best / m, onALine);
 }
 
 SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
