@@ -1,4 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
+#include <cstring>
+
 #include "beem_search.hpp"
 #include "final_refinement.hpp"
 #include "precomp.hpp"
@@ -45,7 +47,8 @@ BEEMReport::BEEMReport()
       priorTime(0),
       pointsTime(0),
       searchTime(0),
-      refineTime(0) {}
+      refineTime(0),
+      duplicates(0) {}
 
 namespace {
 
@@ -75,14 +78,15 @@ void checkParams(const BEEMParams& p) {
     if (!(p.outlierSupportLimit > 0 && p.outlierSupportLimit <= 1))
         CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: outlierSupportLimit = %g must be in (0, 1]",
                                          p.outlierSupportLimit));
-    if (p.cdfPoints < 1)
-        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: cdfPoints = %d must be >= 1", p.cdfPoints));
+    if (p.cdfPoints < 1 || p.cdfPoints > 10000)
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: cdfPoints = %d must be in [1, 10000]", p.cdfPoints));
     if (!(p.minPriorInlierRate >= 0 && p.minPriorInlierRate < 1))
         CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: minPriorInlierRate = %g must be in [0, 1)",
                                          p.minPriorInlierRate));
-    if (p.refineIterations < 0)
+    if (p.refineIterations < 0 || p.refineIterations > 1000)
         CV_Error_(Error::StsOutOfRange,
-                  ("findFundamentalMatBEEM: refineIterations = %d must be >= 0", p.refineIterations));
+                  ("findFundamentalMatBEEM: refineIterations = %d must be in [0, 1000]", p.refineIterations));
 }
 
 void checkKeypoints(const std::vector<KeyPoint>& k, const char* name) {
@@ -95,12 +99,63 @@ void checkKeypoints(const std::vector<KeyPoint>& k, const char* name) {
         if (!(p.size >= 0) || !std::isfinite(p.size))
             CV_Error_(Error::StsBadArg, ("findFundamentalMatBEEM: %s[%d].size = %g must be finite and >= 0",
                                          name, (int)i, (double)p.size));
+        // The 2-SIFT hypothesis needs each keypoint's scale and orientation; a detector without
+        // them (FAST, GFTT, ...) leaves size 0 or angle -1 (doc/bad-input.md).
+        if (p.angle == -1.f || p.size == 0.f)
+            CV_Error_(Error::StsBadArg,
+                      ("findFundamentalMatBEEM: %s[%d] has no %s (%s = %g): BEEM needs "
+                       "keypoints with a size > 0 and an angle, as SIFT gives them",
+                       name, (int)i, p.size == 0.f ? "scale" : "orientation",
+                       p.size == 0.f ? "size" : "angle", p.size == 0.f ? (double)p.size : (double)p.angle));
     }
+}
+
+// For each correspondence the first one with the same keypoints in both images (location, size and
+// angle): itself, unless it is a copy. Copies would count a match more than once in every support
+// and make chance models look significant.
+std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2) {
+    const size_t n = k1.size();
+    const auto key = [&](size_t i) {
+        const KeyPoint &a = k1[i], &b = k2[i];
+        // + 0.f: -0 and 0 are the same value, and hash alike.
+        const float v[8] = {a.pt.x + 0.f, a.pt.y + 0.f, b.pt.x + 0.f,  b.pt.y + 0.f,
+                            a.size + 0.f, b.size + 0.f, a.angle + 0.f, b.angle + 0.f};
+        uint64 h = 1469598103934665603ull;
+        for (float f : v) {
+            uint32_t bits;
+            std::memcpy(&bits, &f, sizeof bits);
+            h = (h ^ bits) * 1099511628211ull;
+        }
+        return h;
+    };
+    const auto same = [&](size_t i, size_t j) {
+        const KeyPoint &a = k1[i], &b = k2[i], &c = k1[j], &d = k2[j];
+        return a.pt == c.pt && b.pt == d.pt && a.size == c.size && b.size == d.size && a.angle == c.angle &&
+               b.angle == d.angle;
+    };
+    std::vector<std::pair<uint64, int> > byKey(n);
+    for (size_t i = 0; i < n; i++) byKey[i] = std::make_pair(key(i), (int)i);
+    std::sort(byKey.begin(), byKey.end());  // equal keys in index order
+    std::vector<int> first(n);
+    for (size_t i = 0; i < n; i++) first[i] = (int)i;
+    for (size_t a = 0; a < n;) {
+        size_t b = a + 1;
+        while (b < n && byKey[b].first == byKey[a].first) b++;
+        for (size_t x = a + 1; x < b; x++)  // a run of one key is almost always one correspondence
+            for (size_t y = a; y < x; y++)
+                if (first[byKey[y].second] == byKey[y].second && same(byKey[x].second, byKey[y].second)) {
+                    first[byKey[x].second] = byKey[y].second;
+                    break;
+                }
+        a = b;
+    }
+    return first;
 }
 
 std::vector<float> readRatios(InputArray ratios, size_t n) {
     if (ratios.empty() && n == 0) return {};
     Mat r = ratios.getMat();
+    if (!r.isContinuous()) r = r.clone();  // a column of a larger matrix
     if (r.channels() != 1 || (r.depth() != CV_32F && r.depth() != CV_64F))
         CV_Error(Error::StsUnsupportedFormat,
                  "findFundamentalMatBEEM: ratios must be single-channel CV_32F or CV_64F");
@@ -123,13 +178,17 @@ std::vector<float> readRatios(InputArray ratios, size_t n) {
     return v;
 }
 
-void writeMask(OutputArray mask, size_t n, const std::vector<int>& usedIndex,
-               const std::vector<int>& inliers) {
-    if (!mask.needed()) return;
-    mask.create((int)n, 1, CV_8U);
-    Mat m = mask.getMat();
-    m.setTo(Scalar::all(0));
-    for (int i : inliers) m.at<uchar>(usedIndex[i]) = 1;
+// The mask over all N, where a copy gets the value of the correspondence it copies; returns its
+// non-zero entries (BEEMReport::inliers).
+int writeMask(OutputArray mask, const std::vector<int>& first, const std::vector<int>& usedIndex,
+              const std::vector<int>& inliers) {
+    const int n = (int)first.size();
+    std::vector<uchar> in(n, 0);
+    for (int i : inliers) in[usedIndex[i]] = 1;
+    int count = 0;
+    for (int i = 0; i < n; i++) count += in[i] = in[first[i]];
+    if (mask.needed()) Mat(n, 1, CV_8U, in.data()).copyTo(mask);
+    return count;
 }
 
 }  // namespace
@@ -148,7 +207,7 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     checkKeypoints(keypoints1, "keypoints1");
     checkKeypoints(keypoints2, "keypoints2");
     checkParams(params);
-
+    const std::vector<int> first = firstOfCopies(keypoints1, keypoints2);
     const Ptr<beem::RatioPrior> prior =
         params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
     const Ptr<beem::OutlierSupportDistribution> pom =
@@ -157,9 +216,19 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     // C: the correspondences under the ratio threshold, with their four points and P_in, in an
     // order drawn from the seed, so that the search's sequential test can read C front to back as
     // a random sample (input order is often spatial: detectors emit keypoints by position).
+    // Copies are left out of everything (the prior fit too): the result is that of the input
+    // without them, and the mask gives each copy its original's value.
     std::vector<int> usedIndex;
-    for (size_t i = 0; i < n; i++)
+    std::vector<float> distinctRatios;
+    distinctRatios.reserve(n);
+    for (size_t i = 0; i < n; i++) {
+        if (first[i] != (int)i) {
+            report.duplicates++;
+            continue;
+        }
+        distinctRatios.push_back(ratios[i]);
         if (ratios[i] <= params.ratioThreshold) usedIndex.push_back((int)i);
+    }
     RNG orderRng((uint64)(int64)params.randomSeed ^ 0x9e3779b97f4a7c15ULL);
     for (size_t j = 0; j + 1 < usedIndex.size(); j++)
         std::swap(usedIndex[j], usedIndex[j + orderRng.uniform(0, (int)(usedIndex.size() - j))]);
@@ -180,14 +249,15 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     report.pointsTime = lap();
 
     const beem::InlierRateFit fit =
-        prior->fitInlierRate(ratios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
+        prior->fitInlierRate(distinctRatios, params.ratioThreshold, params.cdfPoints, params.adaptPrior);
     report.estimatedInlierRate = fit.alpha;
     report.priorScale = fit.scale;
     report.priorFitResidual = fit.residual;
 
     std::vector<int> inliers;
     Mat F;
-    if (corr.size() >= 2) {
+    // Fewer than the eight-point minimum cannot give a model (one needs 8 inliers): no search.
+    if (corr.size() >= kMinimumInliers) {
         // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors silent;
         // the floor keeps their ordering and relative weights meaningful.
         const double alpha = std::max(fit.alpha, params.minPriorInlierRate);
@@ -218,8 +288,7 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     } else {
         report.priorTime = lap();
     }
-    report.inliers = (int)inliers.size();
-    writeMask(mask, n, usedIndex, inliers);
+    report.inliers = writeMask(mask, first, usedIndex, inliers);
     return F;
 }
 

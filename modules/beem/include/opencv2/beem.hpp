@@ -68,7 +68,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         the best model but for a 1/1000 chance (at large |C|, just above the rate; at small |C|,
         a few more supporters). Default 0.035. */
     CV_PROP_RW double outlierSupportLimit;
-    /** N_R, the number of CDF equations of the inlier-rate least-squares fit. Default 20. */
+    /** N_R, the number of CDF equations of the inlier-rate least-squares fit, 1 to 10000. Default 20. */
     CV_PROP_RW int cdfPoints;
     /** Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat cannot turn
         the priors off. Default 0.05. */
@@ -77,7 +77,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
     CV_PROP_RW bool adaptPrior;
     /** Most iterations minimising the Sampson error of the final rank-2 refit; they stop earlier
-        once one lowers that error by less than a relative 1e-6. Default 5. */
+        once one lowers that error by less than a relative 1e-6. 0 to 1000. Default 5. */
     CV_PROP_RW int refineIterations;
     /** Once P_q = 1, screen each hypothesis (of local exploration, and of the global samples that
         confirm a non-degenerate S_best, see sweepIfDegenerate) with a sequential probability ratio
@@ -144,7 +144,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int stopReason;              //!< a StopReason
     CV_PROP_RW bool modelFound;             //!< false when an empty Mat was returned
     /** The largest share of S_best's centres (a random subset of up to 256) that one homography
-        maps within twice the threshold: near 1 when F rests on one plane and is not unique. */
+        maps within twice the threshold: near 1 when F rests on one plane and is not unique.
+        Centres on one line in each view (within twice the threshold) count as mapped: no four of
+        them determine a homography, but one maps them. */
     CV_PROP_RW double planarFraction;
     /** The radius around their median that holds 85% of S_best's centres (view 1), over the same
         radius for all of C: small when S_best sits in one region. */
@@ -156,6 +158,10 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW double pointsTime;  //!< the four points of every keypoint
     CV_PROP_RW double searchTime;  //!< the search of Algorithm 1, with the scorer's set-up
     CV_PROP_RW double refineTime;  //!< the final rank-2 refit
+    /** Correspondences left out as copies of an earlier one (the same keypoints, location, size and
+        angle, in both images); the result is that of the input without them, and the mask gives
+        each copy the value of the correspondence it copies. */
+    CV_PROP_RW int duplicates;
 };
 
 /** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
@@ -169,11 +175,17 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
        within BEEMParams::threshold, Sampson distance), like cv::findFundamentalMat's.
 @param params the parameters.
 @return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
-        fewer than two usable correspondences, or no model with support above chance (P_q below
-        BEEMParams::confidence, or fewer than 8 inliers, the eight-point minimum, in the mask).
+        fewer than eight usable correspondences (the search does not run), or no model with support
+        above chance (P_q below BEEMParams::confidence, or fewer than 8 inliers, the eight-point
+        minimum, in the mask). BEEMReport::degenerateSupport says when F is not unique (S_best on
+        one plane, on one line or in one small region).
 
-Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, negative size)
-throws cv::Exception naming the argument.
+Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, sizes or angles,
+size <= 0, angle -1, an invalid BEEMParams field) throws cv::Exception naming the argument.
+Correspondences that repeat an earlier one (the same keypoints in both images) are left out, and
+the mask gives them their original's value (BEEMReport::duplicates). Every case, with what it gets:
+doc/bad-input.md. The function is reentrant: calls from several threads at once give the results
+of the same calls one after another.
 */
 CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         const std::vector<KeyPoint>& keypoints2, InputArray ratios,
