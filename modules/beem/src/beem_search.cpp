@@ -22,6 +22,28 @@ double sprtBadFraction(int n) {
     const double t = std::min(1.0, std::max(0.0, std::log10(n / 300.0)));
     return 0.5 + 0.15 * t;
 }
+
+// The global samples after which a search whose best model is not yet certain (P_q < 1) looks up
+// the support a certain model needs (a bisection over P_om: at |C| = 100000 it costs ~15 ms, which a
+// search that succeeds at once should not pay). At |C| >= 100 the bound of eq. (1) for that
+// support is above 100 samples, so the lookup never comes too late for it.
+const int kCertainSupportLookup = 100;
+
+// The smallest best support whose P_om is 1, that is of a model the search could return whatever
+// the number of samples; n + 1 when not even all of C would be. P_om does not decrease with the
+// support.
+int certainSupport(const OutlierSupportDistribution& pom, int n, double limit) {
+    if (bestModelPom(pom, n, n, limit) < 1.0) return n + 1;
+    int lo = 3, hi = n;
+    while (lo < hi) {
+        const int mid = lo + (hi - lo) / 2;
+        if (bestModelPom(pom, mid, n, limit) >= 1.0)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo;
+}
 }  // namespace
 
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
@@ -99,6 +121,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         return w < 1 ? logFailure / std::log(1.0 - w * w) : 0.0;
     };
     const double badFraction = sprtBadFraction(n);
+    int certain = 0;  // certainSupport, once looked up
 
     while (report.iterations < params_.maxIterations) {
         // Model quality estimation chooses the state: local exploration with probability P_q;
@@ -128,8 +151,14 @@ Model BEEMSearch::run(BEEMReport& report) {
         // sequential test, and only the others are scored on all of C: this keeps the
         // |C| - |S_best| samples of the final phase from costing |C| each.
         size_t& stateBest = local ? bestLocal : bestGlobal;
-        const bool screen = params_.screenLocalHypotheses && quality >= 1.0;
-        const double epsilon = (double)stateBest / n;
+        // A search that has not found a certain model after many global samples is most likely
+        // hopeless (no F explains the matches): its global hypotheses are screened by the same
+        // test against the support rate a certain model needs, so that each costs a few hundred
+        // correspondences instead of |C|. One that could be returned passes with probability
+        // 0.999; what it rejects could not have been returned itself.
+        const bool hopeless = !local && certain > 0 && quality < 1.0 && (int)stateBest < certain;
+        const bool screen = (params_.screenLocalHypotheses && quality >= 1.0) || hopeless;
+        const double epsilon = hopeless ? std::min(1.0, (double)certain / n) : (double)stateBest / n;
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screen && epsilon > 0 && epsilon < 1) {
@@ -190,9 +219,15 @@ Model BEEMSearch::run(BEEMReport& report) {
             }
         }
         // A best model that never reaches P_q = 1 is not left to run to the cap when the standard
-        // bound of eq. (1) for 2-SIFT samples at its inlier rate says the search is complete.
-        if (quality < 1.0 && !best.support.empty()) {
-            if (report.globalExplorations >= ransacBound(best.support.size())) {
+        // bound of eq. (1) for 2-SIFT samples at its inlier rate says the search is complete; nor
+        // when the bound at the rate of a certain model says that no model the search could return
+        // exists (random matches: otherwise the search runs to the cap, at |C| = 100000 16 times
+        // as long as on a solvable scene).
+        if (quality < 1.0) {
+            if (certain == 0 && report.globalExplorations >= kCertainSupportLookup)
+                certain = certainSupport(pom_, n, params_.outlierSupportLimit);
+            const size_t bar = std::max(best.support.size(), (size_t)certain);
+            if (bar > 0 && report.globalExplorations >= ransacBound(bar)) {
                 report.stopReason = BEEMReport::STOP_RANSAC_BOUND;
                 break;
             }

@@ -45,7 +45,12 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     CV_PROP_RW double threshold;
     /** Confidence: a model is returned only when the probability P_q that it is not an outlier
         model reaches it; also used in the standard RANSAC bound (eq. 1) that ends a search whose
-        best model never reaches P_q = 1. Default 0.99. */
+        best model never reaches P_q = 1. Without a certain model (P_q < 1) after 100 global samples,
+        the search also ends at eq. (1)'s bound for the smallest support whose P_q would be 1 (then
+        no model it could return exists, with this confidence; BEEMReport::STOP_RANSAC_BOUND), and
+        screens its global hypotheses by the sequential test against that support rate
+        (BEEMReport::sprtRejections), so that random matches cost about what a solvable input of
+        the same size does (doc/benchmark.md, "Bounded cost"). Default 0.99. */
     CV_PROP_RW double confidence;
     /** Hard cap on all samples drawn (global, local exploration and exploitation). Default 10000. */
     CV_PROP_RW int maxIterations;
@@ -125,7 +130,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     enum StopReason {
         STOP_NONE = 0,            //!< the search did not run (too few usable correspondences)
         STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
-        STOP_RANSAC_BOUND = 2,    //!< the standard bound of eq. (1) for 2-SIFT samples was reached
+        STOP_RANSAC_BOUND = 2,    //!< eq. (1) for 2-SIFT samples, at S_best's or a certain model's rate
         STOP_MAX_ITERATIONS = 3,  //!< BEEMParams::maxIterations samples were drawn
         STOP_NOT_DEGENERATE = 4   //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
     };
@@ -133,7 +138,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int globalExplorations;      //!< global exploration samples (the paper's parenthesised count)
     CV_PROP_RW int localExplorations;       //!< local exploration samples
     CV_PROP_RW int exploitations;           //!< times the exploitation state was entered
-    CV_PROP_RW int sprtRejections;          //!< local hypotheses rejected early by the sequential test
+    CV_PROP_RW int sprtRejections;          //!< hypotheses rejected early by the sequential test
     CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit
     CV_PROP_RW double priorScale;           //!< scale of the inlier ratio density (1 = as learned)
     CV_PROP_RW double priorFitResidual;     //!< RMS residual of the CDF fit
