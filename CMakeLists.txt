@@ -14,6 +14,7 @@ endif()
 option(BEEM_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" OFF)
 option(BEEM_BUILD_TESTS "Build opencv_test_beem and opencv_perf_beem (needs the OpenCV source for ts)" ON)
 option(BEEM_BUILD_SAMPLES "Build the sample apps" ON)
+include(cmake/Sanitizers.cmake)  # BEEM_SANITIZE, BEEM_BUILD_FUZZERS
 
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -81,4 +82,8 @@ if(BEEM_BUILD_TESTS)
            COMMAND opencv_perf_beem --perf_min_samples=1 --perf_force_samples=1 --perf_verify_sanity
                    --perf_time_limit=0.5)
   set_tests_properties(opencv_test_beem opencv_perf_beem_validation PROPERTIES TIMEOUT 900)
+endif()
+
+if(BEEM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -3,9 +3,10 @@
 # tests (the apt steps then use sudo, and the cache is that user's). Idempotent: a second run finds
 # everything in place and downloads nothing.
 #
-# Installs: the compiler tool chain, CMake, Ninja, OpenCV 4.6, Eigen 3, FLANN; unpacks Debian's
-# OpenCV source (for the ts test/perf harness, which Debian does not package) and the real sample
-# images of Debian's opencv-doc package into the beem cache folder.
+# Installs: the compiler tool chain (and clang with its sanitizer and libFuzzer runtimes), CMake,
+# Ninja, OpenCV 4.6, Eigen 3, FLANN; unpacks Debian's OpenCV source (for the ts test/perf harness,
+# which Debian does not package) and the real sample images of Debian's opencv-doc package into the
+# beem cache folder.
 #
 #   BEEM_CACHE_DIR  where the OpenCV source and the data go (default: ~/.cache/beem)
 set -euo pipefail
@@ -14,7 +15,8 @@ cache_dir=${BEEM_CACHE_DIR:-$HOME/.cache/beem}
 src_dir=$cache_dir/opencv-source
 data_dir=$cache_dir/data
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev libflann-dev
-          clang-format xz-utils)
+          clang-format xz-utils
+          clang libclang-rt-14-dev)  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
 data_files=(aloeL.jpg aloeR.jpg aloeGT.png graf1.png graf3.png H1to3p.xml box.png box_in_scene.png)
 for i in 01 02 03 04 05 06 07 08 09 11 12 13 14; do data_files+=("left$i.jpg" "right$i.jpg"); done
 
