@@ -48,7 +48,12 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     CV_PROP_RW double threshold;
     /** Confidence: a model is returned only when the probability P_q that it is not an outlier
         model reaches it; also used in the standard RANSAC bound (eq. 1) that ends a search whose
-        best model never reaches P_q = 1. Default 0.99. */
+        best model never reaches P_q = 1. Without a certain model (P_q < 1) after 100 global samples,
+        the search also ends at eq. (1)'s bound for the smallest support whose P_q would be 1 (then
+        no model it could return exists, with this confidence; BEEMReport::STOP_RANSAC_BOUND), and
+        screens its global hypotheses by the sequential test against that support rate
+        (BEEMReport::sprtRejections), so that random matches cost about what a solvable input of
+        the same size does (doc/benchmark.md, "Bounded cost"). Default 0.99. */
     CV_PROP_RW double confidence;
     /** Hard cap on all samples drawn (global, local exploration and exploitation). Default 10000. */
     CV_PROP_RW int maxIterations;
@@ -71,7 +76,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         the best model but for a 1/1000 chance (at large |C|, just above the rate; at small |C|,
         a few more supporters). Default 0.035. */
     CV_PROP_RW double outlierSupportLimit;
-    /** N_R, the number of CDF equations of the inlier-rate least-squares fit. Default 20. */
+    /** N_R, the number of CDF equations of the inlier-rate least-squares fit, 1 to 10000. Default 20. */
     CV_PROP_RW int cdfPoints;
     /** Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat cannot turn
         the priors off. Default 0.05. */
@@ -88,7 +93,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         by 37-63 degrees, 0.11 against 0.15 tilted and degraded. Default true. */
     CV_PROP_RW bool inlierRateByLikelihood;
     /** Most iterations minimising the Sampson error of the final rank-2 refit; they stop earlier
-        once one lowers that error by less than a relative 1e-6. Default 5. */
+        once one lowers that error by less than a relative 1e-6. 0 to 1000. Default 5. */
     CV_PROP_RW int refineIterations;
     /** Once P_q = 1, screen each hypothesis (of local exploration, and of the global samples that
         confirm a non-degenerate S_best, see sweepIfDegenerate) with a sequential probability ratio
@@ -143,7 +148,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     enum StopReason {
         STOP_NONE = 0,            //!< the search did not run (too few usable correspondences)
         STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
-        STOP_RANSAC_BOUND = 2,    //!< the standard bound of eq. (1) for 2-SIFT samples was reached
+        STOP_RANSAC_BOUND = 2,    //!< eq. (1) for 2-SIFT samples, at S_best's or a certain model's rate
         STOP_MAX_ITERATIONS = 3,  //!< BEEMParams::maxIterations samples were drawn
         STOP_NOT_DEGENERATE = 4   //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
     };
@@ -157,7 +162,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int globalExplorations;      //!< global exploration samples (the paper's parenthesised count)
     CV_PROP_RW int localExplorations;       //!< local exploration samples
     CV_PROP_RW int exploitations;           //!< times the exploitation state was entered
-    CV_PROP_RW int sprtRejections;          //!< local hypotheses rejected early by the sequential test
+    CV_PROP_RW int sprtRejections;          //!< hypotheses rejected early by the sequential test
     CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit; -1 without ratios (no prior)
     CV_PROP_RW double priorScale;           //!< scale of the inlier ratio density (1 = as learned)
     CV_PROP_RW double priorFitResidual;     //!< RMS residual of the CDF fit
@@ -168,7 +173,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int stopReason;              //!< a StopReason
     CV_PROP_RW bool modelFound;             //!< false when an empty Mat was returned
     /** The largest share of S_best's centres (a random subset of up to 256) that one homography
-        maps within twice the threshold: near 1 when F rests on one plane and is not unique. */
+        maps within twice the threshold: near 1 when F rests on one plane and is not unique.
+        Centres on one line in each view (within twice the threshold) count as mapped: no four of
+        them determine a homography, but one maps them. */
     CV_PROP_RW double planarFraction;
     /** The radius around their median that holds 85% of S_best's centres (view 1), over the same
         radius for all of C: small when S_best sits in one region. */
@@ -181,6 +188,10 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW double pointsTime;  //!< the four points of every keypoint
     CV_PROP_RW double searchTime;  //!< the search of Algorithm 1, with the scorer's set-up
     CV_PROP_RW double refineTime;  //!< the final rank-2 refit
+    /** Correspondences left out as copies of an earlier one (the same keypoints, location, size and
+        angle, in both images); the result is that of the input without them, and the mask gives
+        each copy the value of the correspondence it copies. */
+    CV_PROP_RW int duplicates;
 };
 
 /** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
@@ -194,11 +205,17 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
        within BEEMParams::threshold, Sampson distance), like cv::findFundamentalMat's.
 @param params the parameters.
 @return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
-        fewer than two usable correspondences, or no model with support above chance (P_q below
-        BEEMParams::confidence, or fewer than 8 inliers, the eight-point minimum, in the mask).
+        fewer than eight usable correspondences (the search does not run), or no model with support
+        above chance (P_q below BEEMParams::confidence, or fewer than 8 inliers, the eight-point
+        minimum, in the mask). BEEMReport::degenerateSupport says when F is not unique (S_best on
+        one plane, on one line or in one small region).
 
-Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, negative size)
-throws cv::Exception naming the argument.
+Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, sizes or angles,
+negative size, an invalid BEEMParams field) throws cv::Exception naming the argument.
+Correspondences that repeat an earlier one (the same keypoints in both images) are left out, and
+the mask gives them their original's value (BEEMReport::duplicates). Every case, with what it gets:
+doc/bad-input.md. The function is reentrant: calls from several threads at once give the results
+of the same calls one after another.
 
 Keypoints without orientation or size: a correspondence whose keypoint (in either image) has
 KeyPoint::angle < 0 (OpenCV's -1, "not computed") or KeyPoint::size <= 0 has no SIFT points. If any
