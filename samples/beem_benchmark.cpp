@@ -502,6 +502,8 @@ int main(int argc, char** argv) {
     }
     const std::string pngRef = directoryOf(outPng) == directoryOf(outMd) ? baseName(outPng) : outPng;
     md << "\n![Median time against inlier rate and against N](" << pngRef << ")\n";
+    md << "\nTime and memory at N = 100000, and hopeless against solvable input: "
+          "[bounded-cost.md](bounded-cost.md).\n";
     std::printf("wrote %s and %s (%.0f s)\n", outMd.c_str(), outPng.c_str(), wallSeconds);
     return 0;
 }
