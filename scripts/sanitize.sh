@@ -17,4 +17,6 @@ cmake --build "$build"
 # OpenCV's own libraries are not instrumented; leaks are still looked for in all of the process.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$build" --output-on-failure
+# All but the install test: its consumer is a plain program that loads the instrumented library, which
+# ASan refuses (its runtime must come first); scripts/test.sh runs that test on the plain build.
+ctest --test-dir "$build" --output-on-failure -E '^beem_install_consumer$'
