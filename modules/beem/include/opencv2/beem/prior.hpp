@@ -69,10 +69,10 @@ public:
     The outlier density is fixed; with @p adaptScale the inlier density's stretch s is free over
     [0.7, 2.5] (41 steps even in log, searched coarse to fine), else s = 1. At each s, alpha
     maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the ratios
-    binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the N_R = @p cdfPoints CDF
-    equations of fitInlierRate at the fitted alpha and s, so that both fits report the same
-    measure. Of a pair that follows neither density (a blurred or textureless pair) this is less
-    biased than the least-squares fit: doc/priors.md has the errors of both. */
+    binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the
+    N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so that both fits report the
+    same measure. Of a pair that follows neither density (a blurred or textureless pair) this is less biased
+    than the least-squares fit: doc/priors.md has the errors of both. */
     InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                   bool adaptScale) const;
 
