@@ -210,4 +210,23 @@ const std::vector<LabelledRealCase>& labelledTestCases(bool degraded) {
     return clean;
 }
 
+TwoViewCase syntheticScene(int kind, double inlierRate, double degenerateShare, int n, uint64 seed) {
+    SyntheticSceneParams p;
+    p.kind = kind;
+    p.inlierRate = inlierRate;
+    p.degenerateShare = degenerateShare;
+    p.numCorrespondences = n;
+    p.seed = seed;
+    return makeSyntheticScene(p);
+}
+
+void expectThrowNaming(const std::function<void()>& f, const std::string& name) {
+    try {
+        f();
+        ADD_FAILURE() << "no exception; expected one naming " << name;
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(std::string::npos, e.msg.find(name)) << e.msg;
+    }
+}
+
 }  // namespace opencv_test

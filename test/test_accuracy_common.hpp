@@ -6,6 +6,8 @@
 #ifndef OPENCV_BEEM_TEST_ACCURACY_COMMON_HPP
 #define OPENCV_BEEM_TEST_ACCURACY_COMMON_HPP
 
+#include <functional>
+
 #include "test_precomp.hpp"
 
 namespace opencv_test {
@@ -38,6 +40,13 @@ void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem);
 
 /** BEEM's success rate on @p sceneSet is not below the best USAC flag's by more than @p points. */
 void expectBeemNotBehindUsac(const std::string& sceneSet, double points = 0.05);
+
+/** A synthetic scene of @p kind (a SceneKind) with these fields of SyntheticSceneParams, the others
+    at their defaults. */
+TwoViewCase syntheticScene(int kind, double inlierRate, double degenerateShare, int n, uint64 seed);
+
+/** @p f throws a cv::Exception whose message names @p name. */
+void expectThrowNaming(const std::function<void()>& f, const std::string& name);
 
 /** Fraction of the case's correspondences that are labelled inliers (label 1 or 2). */
 double labelledInlierRate(const TwoViewCase& c);

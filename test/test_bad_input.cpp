@@ -39,16 +39,6 @@ struct Row {
 
 Mat column(const std::vector<float>& r) { return Mat(r, true); }
 
-TwoViewCase sceneOf(int kind, double inlierRate, double share, int n, uint64 seed) {
-    SyntheticSceneParams p;
-    p.kind = kind;
-    p.inlierRate = inlierRate;
-    p.degenerateShare = share;
-    p.numCorrespondences = n;
-    p.seed = seed;
-    return makeSyntheticScene(p);
-}
-
 Call callOf(const TwoViewCase& c) {
     Call call;
     call.k1 = c.keypoints1;
@@ -58,7 +48,7 @@ Call callOf(const TwoViewCase& c) {
 }
 
 // A solvable scene with a unique F: 40% inliers spread in depth.
-Call good(int n = 200, uint64 seed = 11) { return callOf(sceneOf(SCENE_GENERAL, 0.4, 0, n, seed)); }
+Call good(int n = 200, uint64 seed = 11) { return callOf(syntheticScene(SCENE_GENERAL, 0.4, 0, n, seed)); }
 
 // Correspondences related by one homography H (a plane, or a camera turning about its centre):
 // the second keypoint's size and angle follow H's local linear map at the point.
@@ -225,8 +215,8 @@ std::vector<Row> badInputTable() {
         const Matx33d H(1.1, 0.05, -20, -0.03, 0.95, 15, 1e-4, -5e-5, 1);
         add("all-collinear", throughHomography(H, line, 6), EMPTY_OR_FLAGGED);
         add("one-plane", throughHomography(H, randomPoints(150, 7), 7), FLAGGED);
-        add("one-plane-synthetic", callOf(usableSubset(sceneOf(SCENE_DOMINANT_PLANE, 1.0, 1.0, 200, 8))),
-            FLAGGED);
+        add("one-plane-synthetic",
+            callOf(usableSubset(syntheticScene(SCENE_DOMINANT_PLANE, 1.0, 1.0, 200, 8))), FLAGGED);
         add("pure-rotation", throughHomography(pureRotation(), randomPoints(150, 9), 9), FLAGGED);
     }
     // Every invalid value of every BEEMParams field (the bool fields have none; the priors are
@@ -362,7 +352,7 @@ TEST(BEEM_BadInput, duplicated_correspondences_change_nothing) {
     for (int i = 0; i < 200; i++) all[i] = i;
     expectCopiesChangeNothing(c, all, "every correspondence twice");
     // A few wrong matches copied many times must not look like a model.
-    const TwoViewCase hopeless = sceneOf(SCENE_GENERAL, 0.0, 0.0, 150, 22);
+    const TwoViewCase hopeless = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 150, 22);
     std::vector<int> many;
     for (int k = 0; k < 40; k++)
         for (int i = 0; i < 4; i++) many.push_back(i);

@@ -5,21 +5,11 @@
 namespace opencv_test {
 namespace {
 
-TwoViewCase scene(int kind, double inlierRate, double degenerateShare, int n, uint64 seed) {
-    SyntheticSceneParams p;
-    p.kind = kind;
-    p.inlierRate = inlierRate;
-    p.degenerateShare = degenerateShare;
-    p.numCorrespondences = n;
-    p.seed = seed;
-    return makeSyntheticScene(p);
-}
-
 TEST(BEEM_Estimator, dominant_plane_low_inlier_rate) {
     int successes = 0;
     const int runs = 10;
     for (int s = 0; s < runs; s++) {
-        const TwoViewCase c = scene(SCENE_DOMINANT_PLANE, 0.2, 0.8, 300, 100 + s);
+        const TwoViewCase c = syntheticScene(SCENE_DOMINANT_PLANE, 0.2, 0.8, 300, 100 + s);
         BEEMParams params;
         params.randomSeed = s;
         BEEMReport report;
@@ -44,7 +34,7 @@ TEST(BEEM_Estimator, dominant_plane_low_inlier_rate) {
 TEST(BEEM_Estimator, small_region_low_inlier_rate) {
     int successes = 0;
     for (int s = 0; s < 10; s++) {
-        const TwoViewCase c = scene(SCENE_SMALL_REGION, 0.15, 0.7, 300, 200 + s);
+        const TwoViewCase c = syntheticScene(SCENE_SMALL_REGION, 0.15, 0.7, 300, 200 + s);
         BEEMParams params;
         params.randomSeed = s;
         Mat mask;
@@ -57,7 +47,7 @@ TEST(BEEM_Estimator, small_region_low_inlier_rate) {
 }
 
 TEST(BEEM_Estimator, deterministic_for_a_fixed_seed_and_leaves_theRNG_alone) {
-    const TwoViewCase c = scene(SCENE_DOMINANT_PLANE, 0.25, 0.7, 300, 7);
+    const TwoViewCase c = syntheticScene(SCENE_DOMINANT_PLANE, 0.25, 0.7, 300, 7);
     BEEMParams params;
     params.randomSeed = 42;
     const uint64 before = theRNG().state;
@@ -75,7 +65,7 @@ TEST(BEEM_Estimator, deterministic_for_a_fixed_seed_and_leaves_theRNG_alone) {
 
 TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
     for (int s = 0; s < 3; s++) {
-        const TwoViewCase c = scene(SCENE_GENERAL, 0.0, 0.0, 300, 300 + s);
+        const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 300, 300 + s);
         Mat mask;
         BEEMReport report;
         Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, BEEMParams(), report);
@@ -88,7 +78,7 @@ TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
 }
 
 TEST(BEEM_Estimator, drop_in_overload_matches_the_params_call) {
-    const TwoViewCase c = scene(SCENE_GENERAL, 0.3, 0.0, 200, 9);
+    const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.3, 0.0, 200, 9);
     BEEMParams params;
     params.threshold = 2.0;
     params.confidence = 0.995;
@@ -102,7 +92,7 @@ TEST(BEEM_Estimator, drop_in_overload_matches_the_params_call) {
 }
 
 TEST(BEEM_Estimator, max_iterations_is_a_hard_cap) {
-    const TwoViewCase c = scene(SCENE_GENERAL, 0.0, 0.0, 300, 11);
+    const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 300, 11);
     BEEMParams params;
     params.maxIterations = 50;
     BEEMReport report;
@@ -169,7 +159,7 @@ TEST(BEEM_Estimator, learned_prior_needs_fewer_global_samples_than_a_flat_one) {
     // samples), so the measured factor is smaller than gain; "clearly fewer" is at least 2.
     std::vector<float> in, out, all;
     for (int s = 0; s < 4; s++) {
-        const TwoViewCase c = scene(SCENE_GENERAL, 0.5, 0.0, 1000, 700 + s);
+        const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.5, 0.0, 1000, 700 + s);
         for (size_t i = 0; i < c.ratios.size(); i++) (c.labels[i] ? in : out).push_back(c.ratios[i]);
     }
     all = in;
@@ -182,8 +172,8 @@ TEST(BEEM_Estimator, learned_prior_needs_fewer_global_samples_than_a_flat_one) {
     double gain = 0;
     const int runs = 20;
     for (int s = 0; s < runs; s++) {
-        const TwoViewCase c =
-            usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.15, 0.7, 400, 720 + s));
+        const TwoViewCase c = usableSubset(
+            syntheticScene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.15, 0.7, 400, 720 + s));
         const double alpha = labelledInlierRate(c);
         double wIn = 0, w = 0;
         for (size_t i = 0; i < c.ratios.size(); i++) {
@@ -237,8 +227,8 @@ TEST(BEEM_Estimator, sequential_screening_keeps_the_inliers) {
     // The screening changes the cost of the final phase, not what it finds.
     int screened = 0, full = 0, rejections = 0;
     for (int s = 0; s < 8; s++) {
-        const TwoViewCase c =
-            usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
+        const TwoViewCase c = usableSubset(
+            syntheticScene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.2, 0.8, 600, 40 + s));
         // The screening is of the final sweep's hypotheses: the paper's rule runs it on every scene.
         BEEMParams on;
         on.sweepIfDegenerate = false;
@@ -260,8 +250,8 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     // exploitation samples and changes nothing that the search returns.
     int once = 0, again = 0, samplesOnce = 0, samplesAgain = 0;
     for (int s = 0; s < 8; s++) {
-        const TwoViewCase c =
-            usableSubset(scene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.3, 0.7, 300, 60 + s));
+        const TwoViewCase c = usableSubset(
+            syntheticScene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.3, 0.7, 300, 60 + s));
         // Most of those runs start from the final sweep's hypotheses: the paper's rule runs it.
         BEEMParams on;
         on.sweepIfDegenerate = false;
@@ -323,7 +313,7 @@ TEST(BEEM_Estimator, stopping_rules_hold_their_invariants) {
     for (int s = 0; s < 12; s++) {
         const int kind = s % 3 == 0 ? SCENE_DOMINANT_PLANE : s % 3 == 1 ? SCENE_SMALL_REGION : SCENE_GENERAL;
         const TwoViewCase c =
-            usableSubset(scene(kind, s % 2 ? 0.1 : 0.3, 0.7 + 0.025 * (s % 4), 300, 90 + s));
+            usableSubset(syntheticScene(kind, s % 2 ? 0.1 : 0.3, 0.7 + 0.025 * (s % 4), 300, 90 + s));
         for (int paper = 0; paper < 2; paper++) {
             BEEMParams params;
             params.randomSeed = s;
@@ -346,7 +336,8 @@ TEST(BEEM_Estimator, final_sweep_only_where_degenerate) {
     int samplesNew = 0, sweepSamples = 0, successNew = 0, successPaper = 0;
     const int runs = 8;
     for (int s = 0; s < runs; s++) {
-        const TwoViewCase c = usableSubset(scene(SCENE_GENERAL, 0.4, 0, s % 2 ? 300 : 1000, 300 + s));
+        const TwoViewCase c =
+            usableSubset(syntheticScene(SCENE_GENERAL, 0.4, 0, s % 2 ? 300 : 1000, 300 + s));
         BEEMParams paper;
         paper.sweepIfDegenerate = false;
         const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, s);
@@ -373,7 +364,7 @@ TEST(BEEM_Estimator, degeneracy_is_reported) {
         } kinds[3] = {{SCENE_DOMINANT_PLANE, 1.0}, {SCENE_GENERAL, 0.0}, {SCENE_SMALL_REGION, 1.0}};
         for (int k = 0; k < 3; k++) {
             const TwoViewCase c =
-                usableSubset(scene(kinds[k].kind, 0.4, kinds[k].share, 600, 500 + 10 * s + k));
+                usableSubset(syntheticScene(kinds[k].kind, 0.4, kinds[k].share, 600, 500 + 10 * s + k));
             BEEMParams params;
             params.randomSeed = s;
             BEEMReport r;
@@ -403,7 +394,7 @@ TEST(BEEM_Estimator, escapes_a_degeneracy_holding_all_but_a_few_inliers) {
     for (int s = 0; s < 8; s++) {
         const int kind = s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE;
         const double rate = 0.1 + 0.2 * (s / 2) / 3.0, share = 0.95 + 0.01 * (s % 4);
-        const TwoViewCase c = usableSubset(scene(kind, rate, share, 1000, 700 + s));
+        const TwoViewCase c = usableSubset(syntheticScene(kind, rate, share, 1000, 700 + s));
         BEEMParams params;
         params.randomSeed = s;
         Mat mask;
@@ -430,7 +421,7 @@ TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
     // support of P_om = 1 and the eight-point minimum, a model must be returned.
     int returned = 0, reachable = 0;
     for (int s = 1; s <= 10; s++) {
-        const TwoViewCase c = usableSubset(scene(SCENE_DOMINANT_PLANE, 0.1, 0.7, 100, s));
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_DOMINANT_PLANE, 0.1, 0.7, 100, s));
         const BEEMParams params;
         const int trueSupport =
             SiftSupport(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset).count(Matx33d(c.F));
@@ -454,15 +445,6 @@ TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
 }
 
 // ---- bad input -------------------------------------------------------------------------------
-
-void expectThrowNaming(const std::function<void()>& f, const std::string& name) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one naming " << name;
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(std::string::npos, e.msg.find(name)) << e.msg;
-    }
-}
 
 TEST(BEEM_API, bad_input_throws_naming_the_argument) {
     std::vector<KeyPoint> k1(10, KeyPoint(Point2f(10, 10), 4.f, 0.f)), k2 = k1;

@@ -152,15 +152,6 @@ TEST(BEEM_PointsOnly, keypoints_without_orientation_or_size_fall_back_to_point_s
     }
 }
 
-void expectThrowNaming(const std::function<void()>& f, const std::string& name) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one naming " << name;
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(std::string::npos, e.msg.find(name)) << e.msg;
-    }
-}
-
 TEST(BEEM_PointsOnly, bad_input_throws_naming_the_argument) {
     std::vector<Point2f> p1(10, Point2f(10, 10)), p2 = p1;
     for (int i = 0; i < 10; i++) p1[i].x = p2[i].y = (float)i;
