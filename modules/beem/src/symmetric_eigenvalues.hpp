@@ -18,8 +18,9 @@ namespace detail {
     Every lane goes through exactly the operations of a reduction of its matrix alone, so lane l
     gives the results of TridiagonalLanes<1> on matrix l bit for bit (the module is compiled with
     -ffp-contract=off, so that no multiply-add is fused in one and not the other). Two lanes cost
-    little more than one: the reduction is a chain of dependent steps, whose waits the second lane
-    fills (measured: 470 ns for one matrix, 270 ns per matrix for two, in SSE2). */
+    little more than one (measured: 470 ns for one matrix, 270 ns per matrix for two, in SSE2), but
+    since the search no longer pairs its local fits only L = 1 is used; the lanes are left for a
+    later clean-up to collapse. */
 template <int L>
 struct TridiagonalLanes {
     double d[9][L], e[8][L];
