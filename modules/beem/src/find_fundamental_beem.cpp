@@ -132,21 +132,27 @@ std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vecto
         return a.pt == c.pt && b.pt == d.pt && a.size == c.size && b.size == d.size && a.angle == c.angle &&
                b.angle == d.angle;
     };
-    std::vector<std::pair<uint64, int> > byKey(n);
-    for (size_t i = 0; i < n; i++) byKey[i] = std::make_pair(key(i), (int)i);
-    std::sort(byKey.begin(), byKey.end());  // equal keys in index order
+    // An open-addressing table of the originals seen so far, by key (O(n); the sort it replaces was
+    // 8% of a call on aloe at 1/2 scale). Inputs come in index order, so an original is the first
+    // of its copies.
+    size_t size = 16;
+    while (size < 2 * n) size *= 2;
+    std::vector<int> slot(size, -1);
+    std::vector<uint64> slotKey(size);
     std::vector<int> first(n);
-    for (size_t i = 0; i < n; i++) first[i] = (int)i;
-    for (size_t a = 0; a < n;) {
-        size_t b = a + 1;
-        while (b < n && byKey[b].first == byKey[a].first) b++;
-        for (size_t x = a + 1; x < b; x++)  // a run of one key is almost always one correspondence
-            for (size_t y = a; y < x; y++)
-                if (first[byKey[y].second] == byKey[y].second && same(byKey[x].second, byKey[y].second)) {
-                    first[byKey[x].second] = byKey[y].second;
-                    break;
-                }
-        a = b;
+    for (size_t i = 0; i < n; i++) {
+        const uint64 h = key(i);
+        size_t s = (size_t)(h ^ (h >> 29)) & (size - 1);
+        first[i] = (int)i;
+        for (; slot[s] >= 0; s = (s + 1) & (size - 1))
+            if (slotKey[s] == h && same(i, (size_t)slot[s])) {
+                first[i] = slot[s];
+                break;
+            }
+        if (slot[s] < 0) {
+            slot[s] = (int)i;
+            slotKey[s] = h;
+        }
     }
     return first;
 }

@@ -354,15 +354,27 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         for (int k = std::max(0, coarse - 3); k <= std::min(steps - 1, coarse + 3); k++)
             if (k != coarse) tryScale(k);
     }
-    // The CDF residual at the fit, as fitInlierRate reports it.
-    std::sort(used.begin(), used.end());
+    // The CDF residual at the fit, as fitInlierRate reports it. The empirical CDF at the N_R points
+    // by counting each ratio at the first point at or above it (the same counts as a search in the
+    // sorted ratios, without the sort: 6% of a call on aloe at 1/2 scale).
+    std::vector<float> rhoAt(cdfPoints);
+    for (int j = 0; j < cdfPoints; j++) rhoAt[j] = (float)((j + 1) * ratioThreshold / (cdfPoints + 1));
+    std::vector<int> firstAbove(cdfPoints + 1, 0);
+    for (float r : used) {
+        int j = std::min(cdfPoints - 1, std::max(0, (int)(r * (cdfPoints + 1) / ratioThreshold) - 1));
+        while (j > 0 && r <= rhoAt[j - 1]) j--;
+        while (j < cdfPoints && r > rhoAt[j]) j++;
+        firstAbove[j]++;
+    }
     const double inT = std::max(1e-12, inlierCdf(ratioThreshold, best.scale));
     double ss = 0;
+    int below = 0;
     for (int j = 0; j < cdfPoints; j++) {
         const double rho = (j + 1) * ratioThreshold / (cdfPoints + 1);
+        below += firstAbove[j];
         const double model =
             best.alpha * inlierCdf(rho, best.scale) / inT + (1 - best.alpha) * outlierCdf(rho) / outMass;
-        const double e = empiricalCdf(used, rho) - model;
+        const double e = (double)below / used.size() - model;
         ss += e * e;
     }
     best.residual = std::sqrt(ss / cdfPoints);
