@@ -36,6 +36,9 @@ public:
 
 private:
     void bestUpdated(const Model& best);
+    // The samplers of S_best and of C \ S_best, and C \ S_best in decreasing P_in, for the S_best of
+    // the latest bestUpdated.
+    void prepareLocal(const Model& best);
     // Local exploration's sample (Section VI): min(|S_best| / 2, N_F - 1) from S_best, by P_in, into
     // @p sample, and the one correspondence from outside it, which is returned: drawn by P_in while
     // P_q < 1, the next in decreasing P_in once P_q = 1.
@@ -55,7 +58,8 @@ private:
     std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
     size_t nextOutside_ = 0;
     std::vector<char> inBest_;
-    std::vector<int> drawn_;  // drawLocalSample's draw from outside S_best
+    bool localStale_ = false;  // prepareLocal has not yet followed the latest bestUpdated
+    std::vector<int> drawn_;   // drawLocalSample's draw from outside S_best
 };
 
 }  // namespace detail
