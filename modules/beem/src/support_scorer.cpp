@@ -14,30 +14,15 @@ namespace detail {
 const int SupportScorer::kBlock;
 
 SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold)
-    : n_((int)corr.size()), thr2_(threshold * threshold) {
-    for (int k = 0; k < 4; k++) {
-        x1_[k].resize(n_);
-        y1_[k].resize(n_);
-        x2_[k].resize(n_);
-        y2_[k].resize(n_);
-        for (int i = 0; i < n_; i++) {
-            x1_[k][i] = corr[i].x1[k];
-            y1_[k][i] = corr[i].y1[k];
-            x2_[k][i] = corr[i].x2[k];
-            y2_[k][i] = corr[i].y2[k];
-        }
-    }
-    offThreshold2_.resize(n_);
-    for (int i = 0; i < n_; i++) offThreshold2_[i] = corr[i].offThreshold2;
-
+    : corr_(corr), n_((int)corr.size()), thr2_(threshold * threshold) {
     // The float frame: the centroid of each view's centres, and one scale for both views (so that
     // the gradient, hence the threshold, scales by one factor) that brings the spread to order one.
     double sum[4] = {0, 0, 0, 0};
-    for (int i = 0; i < n_; i++) {
-        sum[0] += x1_[0][i];
-        sum[1] += y1_[0][i];
-        sum[2] += x2_[0][i];
-        sum[3] += y2_[0][i];
+    for (const SiftCorrespondence& c : corr) {
+        sum[0] += c.x1[0];
+        sum[1] += c.y1[0];
+        sum[2] += c.x2[0];
+        sum[3] += c.y2[0];
     }
     const double count = std::max(1, n_);
     centre1_[0] = sum[0] / count;
@@ -45,33 +30,38 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     centre2_[0] = sum[2] / count;
     centre2_[1] = sum[3] / count;
     double spread = 0;
-    for (int i = 0; i < n_; i++)
+    for (const SiftCorrespondence& c : corr)
         spread = std::max(
-            spread, std::max(std::max(std::abs(x1_[0][i] - centre1_[0]), std::abs(y1_[0][i] - centre1_[1])),
-                             std::max(std::abs(x2_[0][i] - centre2_[0]), std::abs(y2_[0][i] - centre2_[1]))));
+            spread, std::max(std::max(std::abs(c.x1[0] - centre1_[0]), std::abs(c.y1[0] - centre1_[1])),
+                             std::max(std::abs(c.x2[0] - centre2_[0]), std::abs(c.y2[0] - centre2_[1]))));
     scale_ = spread > 0 && std::isfinite(spread) ? 1.0 / spread : 1.0;
+    // Only the single-precision copies are kept; the rare double-precision verdicts read the
+    // correspondences themselves (a copy of those too was 7% of a call at |C| = 10000).
     for (int j = 0; j < 4; j++) maxFloat_[j] = maxPixel_[j] = 0;
     for (int k = 0; k < 4; k++) {
         fx1_[k].resize(n_);
         fy1_[k].resize(n_);
         fx2_[k].resize(n_);
         fy2_[k].resize(n_);
-        for (int i = 0; i < n_; i++) {
-            fx1_[k][i] = (float)((x1_[k][i] - centre1_[0]) * scale_);
-            fy1_[k][i] = (float)((y1_[k][i] - centre1_[1]) * scale_);
-            fx2_[k][i] = (float)((x2_[k][i] - centre2_[0]) * scale_);
-            fy2_[k][i] = (float)((y2_[k][i] - centre2_[1]) * scale_);
+    }
+    fOffThreshold2_.resize(n_);
+    for (int i = 0; i < n_; i++) {
+        const SiftCorrespondence& c = corr[i];
+        for (int k = 0; k < 4; k++) {
+            fx1_[k][i] = (float)((c.x1[k] - centre1_[0]) * scale_);
+            fy1_[k][i] = (float)((c.y1[k] - centre1_[1]) * scale_);
+            fx2_[k][i] = (float)((c.x2[k] - centre2_[0]) * scale_);
+            fy2_[k][i] = (float)((c.y2[k] - centre2_[1]) * scale_);
             const float floats[4] = {fx1_[k][i], fy1_[k][i], fx2_[k][i], fy2_[k][i]};
-            const double pixels[4] = {x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i]};
+            const double pixels[4] = {c.x1[k], c.y1[k], c.x2[k], c.y2[k]};
             for (int j = 0; j < 4; j++) {
                 maxFloat_[j] = std::max(maxFloat_[j], (double)std::abs(floats[j]));
                 maxPixel_[j] = std::max(maxPixel_[j], std::abs(pixels[j]));
             }
         }
+        fOffThreshold2_[i] = (float)(c.offThreshold2 * scale_ * scale_);
     }
     fThr2_ = (float)(thr2_ * scale_ * scale_);
-    fOffThreshold2_.resize(n_);
-    for (int i = 0; i < n_; i++) fOffThreshold2_[i] = (float)(offThreshold2_[i] * scale_ * scale_);
 }
 
 FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
@@ -151,13 +141,15 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
 }
 
 bool SupportScorer::centreConsistent(const double* f, int i) const {
-    return sampsonMargin(f, x1_[0][i], y1_[0][i], x2_[0][i], y2_[0][i], thr2_) >= 0;
+    const SiftCorrespondence& c = corr_[i];
+    return sampsonMargin(f, c.x1[0], c.y1[0], c.x2[0], c.y2[0], thr2_) >= 0;
 }
 
 bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
+    const SiftCorrespondence& c = corr_[i];
     bool all = true;  // all three tested, without a branch per point
     for (int k = 1; k < 4; k++)
-        all &= sampsonMargin(f, x1_[k][i], y1_[k][i], x2_[k][i], y2_[k][i], offThreshold2_[i]) >= 0;
+        all &= sampsonMargin(f, c.x1[k], c.y1[k], c.x2[k], c.y2[k], c.offThreshold2) >= 0;
     return all;
 }
 

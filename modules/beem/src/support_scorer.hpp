@@ -23,6 +23,7 @@ namespace detail {
     again in double precision, so the verdicts are those of sampsonMargin in doubles, bit for bit. */
 class SupportScorer {
 public:
+    /** @p corr must outlive the scorer (the double-precision verdicts read it). */
     SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold);
 
     int size() const { return n_; }
@@ -58,9 +59,8 @@ private:
     bool extraPointsConsistent(const double* f, int i) const;
 
     static const int kBlock = 64;
+    const std::vector<SiftCorrespondence>& corr_;  // outlives the scorer
     int n_;
-    std::vector<double> x1_[4], y1_[4], x2_[4], y2_[4];  // point k of every correspondence
-    std::vector<double> offThreshold2_;                  // the extra points' squared thresholds
     double thr2_;
     // The single-precision copies, in the frame x~ = (x - centre) * scale_ of each view, and the
     // thresholds in that frame (times scale_^2).
