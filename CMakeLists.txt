@@ -23,9 +23,9 @@ set(BEEM_WARNING_FLAGS -Wall -Wextra)
 if(BEEM_WARNINGS_AS_ERRORS)
   list(APPEND BEEM_WARNING_FLAGS -Werror)
 endif()
-# No fused multiply-adds the source does not write: the solver's two-lane and one-lane null spaces
-# must round alike (and results should not depend on -mfma or -march); modules/beem/CMakeLists.txt
-# sets the same inside an OpenCV tree.
+# No fused multiply-adds the source does not write, so that results do not depend on whether the
+# compiler fuses them (-mfma, -march); modules/beem/CMakeLists.txt sets the same inside an OpenCV
+# tree.
 set(BEEM_FP_FLAGS)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(BEEM_FP_FLAGS -ffp-contract=off)

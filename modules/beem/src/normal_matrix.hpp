@@ -114,76 +114,49 @@ inline Eigen::Matrix3d closestRank2(const Eigen::Matrix3d& F) {
 }
 
 /** An orthonormal basis of the @p dimension-dimensional (near-)null space of the symmetric positive
-    semi-definite M (dimension 1 or 2). Only two facts about the spectrum are needed: how many
-    eigenvalues are near zero (more than @p dimension: the fit is degenerate, return false) and a
-    value just below the smallest. Both come from M's tridiagonal form (a Sturm count, then
-    Laguerre's method), which costs a fraction of an eigensolver. Inverse iteration with that shift converges
-    in two steps, and on the tridiagonal form each step is O(9); the reflections then map the basis
-    back. (Unshifted inverse iteration was tried and was slower: on noisy samples the next
-    eigenvalue is too close to the smallest for it to converge in a few steps.)
-    L matrices at once (TridiagonalLanes), each with the result it would have alone, bit for bit;
-    ok[l] says whether matrix l's null space has that dimension. */
-template <int L>
-inline void nullSpaces(const Matrix9d* const M[L], int dimension, Vector9d* const basis[L], bool ok[L]) {
-    const TridiagonalLanes<L> T(M);
-    double scale[L], sigma[L];
-    int near[L];
-    for (int l = 0; l < L; l++) {
-        scale[l] = T.trace(l);
-        ok[l] = scale[l] > 0 && std::isfinite(scale[l]);
-        sigma[l] = 1e-14 * scale[l];  // rounding leaves ~1e-16 of it
-    }
-    T.countBelow(sigma, near);
-    for (int l = 0; l < L; l++) ok[l] = ok[l] && !(near[l] > dimension);
-    if (L == 1 && !ok[0]) return;  // a single degenerate matrix needs nothing more
-    T.smallestLowerBound(1e-3, scale, sigma);
-    for (int l = 0; l < L; l++) sigma[l] -= 1e-15 * scale[l];
-    const typename TridiagonalLanes<L>::Shifted shifted = T.factorShifted(sigma, 1e-300);
-    double x[9][L], y[9][L];
+    semi-definite M (dimension 1 or 2) in @p basis; false when it does not have that dimension. Only
+    two facts about the spectrum are needed: how many eigenvalues are near zero (more than
+    @p dimension: the fit is degenerate) and a value just below the smallest. Both come from M's
+    tridiagonal form (a Sturm count, then Laguerre's method), which costs a fraction of an
+    eigensolver. Inverse iteration with that shift converges in two steps, and on the tridiagonal
+    form each step is O(9); the reflections then map the basis back. (Unshifted inverse iteration
+    was tried and was slower: on noisy samples the next eigenvalue is too close to the smallest for
+    it to converge in a few steps.) */
+inline bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis) {
+    const Tridiagonal T(M);
+    const double scale = T.trace();
+    if (!(scale > 0 && std::isfinite(scale))) return false;
+    if (T.countBelow(1e-14 * scale) > dimension) return false;  // rounding leaves ~1e-16 of scale
+    const double sigma = T.smallestLowerBound(1e-3, scale) - 1e-15 * scale;
+    const Tridiagonal::Shifted shifted = T.factorShifted(sigma, 1e-300);
+    double x[9], y[9];
     for (int i = 0; i < 9; i++) {  // a fixed, irregular start that no null space is orthogonal to
-        for (int l = 0; l < L; l++) {
-            x[i][l] = 1.0 + 0.1 * i - 0.013 * i * i;
-            y[i][l] = (i % 2 ? -1.0 : 1.0) * (0.5 + 0.07 * i);
-        }
+        x[i] = 1.0 + 0.1 * i - 0.013 * i * i;
+        y[i] = (i % 2 ? -1.0 : 1.0) * (0.5 + 0.07 * i);
     }
     for (int iteration = 0; iteration < 2; iteration++) {
-        TridiagonalLanes<L>::solve(shifted, x);
-        for (int l = 0; l < L; l++) {
-            double nx = 0;
-            for (int i = 0; i < 9; i++) nx += x[i][l] * x[i][l];
-            nx = std::sqrt(nx);
-            ok[l] = ok[l] && nx > 0 && std::isfinite(nx);
-            const double invX = 1.0 / nx;
-            for (int i = 0; i < 9; i++) x[i][l] *= invX;
-        }
+        Tridiagonal::solve(shifted, x);
+        double nx = 0;
+        for (int i = 0; i < 9; i++) nx += x[i] * x[i];
+        nx = std::sqrt(nx);
+        if (!(nx > 0 && std::isfinite(nx))) return false;
+        const double invX = 1.0 / nx;
+        for (int i = 0; i < 9; i++) x[i] *= invX;
         if (dimension == 2) {
-            TridiagonalLanes<L>::solve(shifted, y);
-            for (int l = 0; l < L; l++) {
-                double xy = 0, ny = 0;
-                for (int i = 0; i < 9; i++) xy += x[i][l] * y[i][l];
-                for (int i = 0; i < 9; i++) y[i][l] -= xy * x[i][l];
-                for (int i = 0; i < 9; i++) ny += y[i][l] * y[i][l];
-                ny = std::sqrt(ny);
-                ok[l] = ok[l] && ny > 0 && std::isfinite(ny);
-                const double invY = 1.0 / ny;
-                for (int i = 0; i < 9; i++) y[i][l] *= invY;
-            }
+            Tridiagonal::solve(shifted, y);
+            double xy = 0, ny = 0;
+            for (int i = 0; i < 9; i++) xy += x[i] * y[i];
+            for (int i = 0; i < 9; i++) y[i] -= xy * x[i];
+            for (int i = 0; i < 9; i++) ny += y[i] * y[i];
+            ny = std::sqrt(ny);
+            if (!(ny > 0 && std::isfinite(ny))) return false;
+            const double invY = 1.0 / ny;
+            for (int i = 0; i < 9; i++) y[i] *= invY;
         }
     }
-    for (int l = 0; l < L; l++) {
-        if (!ok[l]) continue;
-        T.toOriginalBasis(x, l, basis[l][0]);
-        if (dimension == 2) T.toOriginalBasis(y, l, basis[l][1]);
-    }
-}
-
-/** The null space of one matrix (see nullSpaces); false when it is not @p dimension-dimensional. */
-inline bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis) {
-    const Matrix9d* m[1] = {&M};
-    Vector9d* b[1] = {basis};
-    bool ok[1];
-    nullSpaces<1>(m, dimension, b, ok);
-    return ok[0];
+    T.toOriginalBasis(x, basis[0]);
+    if (dimension == 2) T.toOriginalBasis(y, basis[1]);
+    return true;
 }
 
 /** The eight-point solution from the normal matrix @p M of pairs normalized by t1 and t2, with or
