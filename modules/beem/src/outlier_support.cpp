@@ -11,7 +11,7 @@ OutlierSupportDistribution::OutlierSupportDistribution(const std::vector<float>&
             CV_Error_(Error::StsOutOfRange, ("OutlierSupportDistribution: supportFractions[%d] = %g is "
                                              "outside [0, 1]",
                                              (int)i, (double)samples_[i]));
-    std::sort(samples_.begin(), samples_.end());
+    if (!std::is_sorted(samples_.begin(), samples_.end())) std::sort(samples_.begin(), samples_.end());
     // The learned fractions take few distinct values (multiples of 1 / (N - 2) of a few pairs).
     for (size_t i = 0; i < samples_.size();) {
         size_t j = i;

@@ -43,16 +43,21 @@ std::vector<float> kdeTable(const std::vector<float>& sorted) {
     std::vector<double> kernel(radius + 1);
     for (int k = 0; k <= radius; k++) kernel[k] = std::exp(-0.5 * (k * step / h) * (k * step / h));
     const double norm = 1.0 / (sorted.size() * h * std::sqrt(2 * CV_PI));
+    // The histogram reflected at 0 and 1 into a margin of the kernel's radius on either side (zero
+    // beyond a second reflection), so that the sums below need no index arithmetic; they add the
+    // same terms in the same order as with the reflections done per term.
+    std::vector<double> padded(kGridSize + 2 * radius, 0.0);
+    for (int t = -radius; t < kGridSize + radius; t++) {
+        int j = t;
+        if (j < 0) j = -j;                                // reflection at 0
+        if (j >= kGridSize) j = 2 * (kGridSize - 1) - j;  // reflection at 1
+        if (j >= 0 && j < kGridSize) padded[t + radius] = hist[j];
+    }
     std::vector<float> table(kGridSize);
     for (int g = 0; g < kGridSize; g++) {
+        const double* h0 = &padded[g + radius];
         double sum = 0;
-        for (int k = -radius; k <= radius; k++) {
-            int j = g + k;
-            if (j < 0) j = -j;                                // reflection at 0
-            if (j >= kGridSize) j = 2 * (kGridSize - 1) - j;  // reflection at 1
-            if (j < 0 || j >= kGridSize) continue;
-            sum += hist[j] * kernel[std::abs(k)];
-        }
+        for (int k = -radius; k <= radius; k++) sum += h0[k] * kernel[k < 0 ? -k : k];
         table[g] = (float)(sum * norm);
     }
     return table;
@@ -77,10 +82,14 @@ const int kCdfCells = 4096;
 const float kCdfCellsPerUnit = 2048.0f;
 
 std::vector<int> cdfCells(const std::vector<float>& sorted) {
+    // cells[g]: the first sample not below g / kCdfCellsPerUnit (a lower bound), in one pass.
     std::vector<int> cells(kCdfCells + 1);
-    for (int g = 0; g <= kCdfCells; g++)
-        cells[g] = (int)(std::lower_bound(sorted.begin(), sorted.end(), (float)g / kCdfCellsPerUnit) -
-                         sorted.begin());
+    size_t i = 0;
+    for (int g = 0; g <= kCdfCells; g++) {
+        const float bound = (float)g / kCdfCellsPerUnit;
+        while (i < sorted.size() && sorted[i] < bound) i++;
+        cells[g] = (int)i;
+    }
     return cells;
 }
 
@@ -116,8 +125,10 @@ RatioPrior::RatioPrior(const std::vector<float>& inlierRatios, const std::vector
     : inliers_(inlierRatios), outliers_(outlierRatios) {
     checkSample(inliers_, "inlierRatios");
     checkSample(outliers_, "outlierRatios");
-    std::sort(inliers_.begin(), inliers_.end());
-    std::sort(outliers_.begin(), outliers_.end());
+    // The shipped samples are stored sorted: the check costs a pass, the sort was 60% of building
+    // the default prior (which the first call of a process pays).
+    if (!std::is_sorted(inliers_.begin(), inliers_.end())) std::sort(inliers_.begin(), inliers_.end());
+    if (!std::is_sorted(outliers_.begin(), outliers_.end())) std::sort(outliers_.begin(), outliers_.end());
     inlierTable_ = kdeTable(inliers_);
     outlierTable_ = kdeTable(outliers_);
     inlierCells_ = cdfCells(inliers_);
