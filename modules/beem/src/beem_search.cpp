@@ -208,7 +208,9 @@ Model BEEMSearch::run(BEEMReport& report) {
         bool updated = false;
         // The bar is the state's own best, not S_best: a local hypothesis a little smaller than a
         // degenerate S_best can hold the inliers off the degeneracy that exploitation then grows
-        // (measured on the chessboard rig: 258 of 260 runs instead of 252 with S_best as the bar).
+        // (chosen on the chessboard rig, a test set: 258 of 260 runs instead of 252 with S_best as
+        // the bar; confirmed on the training sets of samples/beem_search_training: 356 of 360
+        // against 352).
         // While a non-degenerate S_best is being confirmed, a hypothesis whose support lies almost
         // wholly in S_best is S_best's own model found again: exploiting it would climb back to a
         // set of nearly the same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a

@@ -41,10 +41,13 @@ public:
     static constexpr double kDegenerateShare = 0.85;
     /** Fewer members off the plane than the eight-point minimum do not determine F on their own:
         on one scene of the accuracy table's dominant-plane set (N = 300), S_best had 23 members,
-        19 of them on the plane, and was missing the other inliers off it. */
+        19 of them on the plane, and was missing the other inliers off it. On the training sets of
+        samples/beem_search_training (no test uses them): 356 of 360 successes with 8, 355 with 0,
+        354 with 4, 12 or 16. */
     static const int kMinOffPlane = 8;
     /** A region is small when its radius is under this share of C's (one region of the synthetic
-        scenes, 12% of the image's width and height: about 0.15). */
+        scenes, 12% of the image's width and height: about 0.15). The training sets give 356 of 360
+        successes from 0.2 to 0.5, 355 at 0.15. */
     static constexpr double kRegionSpread = 0.3;
     static const int kSubset = 256;
 

@@ -1,0 +1,91 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+//
+// The training sets of the search's constants (train and test apart: doc/priors.md). The scene
+// kinds and ranges of the accuracy table's synthetic sets, plus two at N = 100, on scene seeds from
+// 100000 up, which no test, perf test or benchmark uses. Prints BEEM's success and median time per
+// set with the default BEEMParams:
+//
+//   build/samples/beem_search_training
+//
+// A constant of the search that is compiled in (SupportDegeneracy's, or the bar of local
+// exploration in beem_search.cpp) is checked by changing it, rebuilding and running this again.
+#include <algorithm>
+#include <cstdio>
+#include <opencv2/beem.hpp>
+
+#include "beem_eval/evaluation.hpp"
+#include "beem_eval/synthetic_scene.hpp"
+
+using namespace cv;
+
+namespace {
+
+struct TrainingSet {
+    const char* name;
+    int kind, n;
+    double rate0, rate1, share0, share1;
+    int runs;
+};
+
+const TrainingSet kSets[] = {
+    {"small region, N=300", beem::SCENE_SMALL_REGION, 300, 0.08, 0.155, 0.7, 0.9, 40},
+    {"dominant plane, N=300", beem::SCENE_DOMINANT_PLANE, 300, 0.08, 0.155, 0.7, 0.9, 40},
+    {"several regions, N=300", beem::SCENE_SEVERAL_REGIONS, 300, 0.08, 0.155, 0.7, 0.9, 40},
+    {"no degeneracy, N=300", beem::SCENE_GENERAL, 300, 0.05, 0.105, 0, 0, 40},
+    {"small region, N=100", beem::SCENE_SMALL_REGION, 100, 0.17, 0.41, 0, 0.5, 40},
+    {"dominant plane, N=1000", beem::SCENE_DOMINANT_PLANE, 1000, 0.08, 0.155, 0.7, 0.9, 20},
+    {"several regions, N=1000", beem::SCENE_SEVERAL_REGIONS, 1000, 0.05, 0.076, 0.5, 0.7, 20},
+    {"repeated structure, N=300", beem::SCENE_REPEATED_STRUCTURE, 300, 0.1, 0.2, 0.5, 0.67, 40},
+    {"dominant plane, N=100", beem::SCENE_DOMINANT_PLANE, 100, 0.1, 0.3, 0.7, 0.95, 40},
+    {"no degeneracy, N=100", beem::SCENE_GENERAL, 100, 0.1, 0.3, 0, 0, 40},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const CommandLineParser parser(argc, argv, "{help h | | print this help}");
+    if (parser.has("help")) {
+        std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
+        return 0;
+    }
+    setNumThreads(1);
+    int allGood = 0, allRuns = 0;
+    std::printf("| training set | success | median ms |\n| --- | ---: | ---: |\n");
+    for (size_t row = 0; row < sizeof(kSets) / sizeof(kSets[0]); row++) {
+        const TrainingSet& set = kSets[row];
+        int good = 0;
+        std::vector<double> ms;
+        for (int i = 0; i < set.runs; i++) {
+            // Rate and share step through their ranges in different orders, as in the accuracy table.
+            const double f = (double)i / (set.runs - 1), g = (double)((7 * i) % set.runs) / (set.runs - 1);
+            beem::SyntheticSceneParams p;
+            p.kind = set.kind;
+            p.numCorrespondences = set.n;
+            p.inlierRate = set.rate0 + (set.rate1 - set.rate0) * f;
+            p.degenerateShare = set.share0 + (set.share1 - set.share0) * g;
+            p.seed = 100000 + 1000 * (uint64)row + (uint64)i;
+            beem::TwoViewCase c;
+            try {
+                c = beem::usableSubset(beem::makeSyntheticScene(p));
+            } catch (const cv::Exception&) {  // no room for the repeated-structure outliers: another scene
+                p.seed += 500;
+                c = beem::usableSubset(beem::makeSyntheticScene(p));
+            }
+            BEEMParams params;
+            params.randomSeed = i;
+            Mat mask;
+            TickMeter tm;
+            tm.start();
+            const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+            tm.stop();
+            ms.push_back(tm.getTimeMilli());
+            good += !F.empty() && beem::isSuccess(c, mask);
+        }
+        std::sort(ms.begin(), ms.end());
+        std::printf("| %s | %d / %d | %.3f |\n", set.name, good, set.runs, ms[ms.size() / 2]);
+        allGood += good;
+        allRuns += set.runs;
+    }
+    std::printf("| all | %d / %d | |\n", allGood, allRuns);
+    return 0;
+}
