@@ -99,6 +99,38 @@ TEST(BEEM_RatioPrior, blurred_pair_collapses_the_plain_fit_and_the_adapted_fit_r
               3 * prior.inlierProbability(0.78, adapted.alpha, adapted.scale, 0.8));
 }
 
+TEST(BEEM_RatioPrior, likelihood_fit_reports_the_cdf_residual_at_its_fit) {
+    // The residual is the RMS, over the N_R points rho_j = j T / (N_R + 1), of the empirical CDF
+    // of the used ratios less the mixture's CDF at the fitted alpha and stretch. Here it is
+    // computed from a sorted copy; a third of the ratios sit exactly on a point rho_j (as floats),
+    // where "at or below" must count them.
+    RNG rng(9);
+    const RatioPrior prior = makePrior(rng);
+    double truth;
+    std::vector<float> r = mixture(rng, 600, 0.4, 1.0, 0.8, truth);
+    for (int cdfPoints : {1, 7, 20, 100}) {
+        std::vector<float> ratios = r;
+        for (int j = 1; j <= cdfPoints; j += 2) ratios.push_back((float)(j * 0.8 / (cdfPoints + 1)));
+        ratios.push_back(0.9f);  // above the threshold: not used
+        const InlierRateFit fit = prior.fitInlierRateEM(ratios, 0.8, cdfPoints, true);
+        std::vector<float> used;
+        for (float v : ratios)
+            if (v <= 0.8f) used.push_back(v);
+        std::sort(used.begin(), used.end());
+        const double inT = prior.inlierCdf(0.8, fit.scale), outT = prior.outlierCdf(0.8);
+        double ss = 0;
+        for (int j = 1; j <= cdfPoints; j++) {
+            const double rho = j * 0.8 / (cdfPoints + 1);
+            const double empirical =
+                (double)(std::upper_bound(used.begin(), used.end(), (float)rho) - used.begin()) / used.size();
+            const double model = fit.alpha * prior.inlierCdf(rho, fit.scale) / inT +
+                                 (1 - fit.alpha) * prior.outlierCdf(rho) / outT;
+            ss += (empirical - model) * (empirical - model);
+        }
+        EXPECT_NEAR(std::sqrt(ss / cdfPoints), fit.residual, 1e-12) << cdfPoints << " points";
+    }
+}
+
 TEST(BEEM_RatioPrior, likelihood_fit_recovers_known_mixtures) {
     RNG rng(6);
     const RatioPrior prior = makePrior(rng);
