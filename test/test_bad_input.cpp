@@ -368,6 +368,18 @@ TEST(BEEM_BadInput, duplicated_correspondences_change_nothing) {
     findFundamentalMatBEEM(d.k1, d.k2, r, m, BEEMParams(), report);
     EXPECT_EQ(5, report.duplicates);
     for (int i = 0; i < 5; i++) EXPECT_EQ(m.at<uchar>(i), m.at<uchar>(10 + i)) << i;
+    // A match at the same places with another size or angle in either image is not a copy.
+    Call e = c;
+    for (int field = 0; field < 4; field++) {
+        KeyPoint a = c.k1[field], b = c.k2[field];
+        (field == 0 ? a.angle : field == 1 ? b.angle : field == 2 ? a.size : b.size) += 1.0f;
+        e.k1.push_back(a);
+        e.k2.push_back(b);
+    }
+    std::vector<float> re(c.ratios.begin<float>(), c.ratios.end<float>());
+    for (int field = 0; field < 4; field++) re.push_back(re[field]);
+    findFundamentalMatBEEM(e.k1, e.k2, re, m, BEEMParams(), report);
+    EXPECT_EQ(0, report.duplicates);
 }
 
 }  // namespace
