@@ -1,7 +1,8 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
 // Learns the samples behind BEEM's priors from real images, and writes them as a FileStorage file
-// and (with --inc) as the C++ include that the library ships as its default:
+// and (with --inc) as the C++ include that the library ships as its default, for the features of
+// --detector (SIFT, ORB or AKAZE: beem::createPriorFeatures, matched by beem_eval's matchFeatures):
 //   - S_in / S_out, distance ratios of correct and wrong SIFT matches, from each training image
 //     (beem::priorTrainingWarpImages()) against a copy of itself warped by a random homography
 //     (perspective, rotation, scale) and, on half of the warps, degraded as issue #14's test copies
@@ -11,6 +12,13 @@
 // No image of the tests is read (beem::accuracyTestImages(); doc/priors.md lists both).
 // --evaluate prints the error of the inlier-rate fit on the training warps, each warp's image left
 // out of the prior it is fitted with: what the fit's constants were chosen on.
+//
+// Calibration on your own data (doc/priors.md, "Calibrating for a new detector"): --cases= takes
+// labelled case files (shared/case-format.md; a case with an F but no labels is labelled by it) and
+// --pairs= a list of image pairs with a known F or homography; their inliers and outliers give
+// S_in / S_out, and the wrong matches (of unrelated pairs, or else the outliers of the labelled
+// ones) P_om. --plot= writes the densities, P_in(r) for several alpha, P_om and P_q as PNG plots
+// like the paper's Figures 3 and 8, of a learned prior or (--plot-prior=) of a saved or shipped one.
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -21,8 +29,10 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "beem_eval/real_scenes.hpp"
+#include "benchmark_plot.hpp"
 
 using namespace cv;
 
@@ -33,9 +43,9 @@ struct Features {
     Mat descriptors;
 };
 
-Features detect(const Mat& image) {
+Features detect(int detector, const Mat& image) {
     Features f;
-    SIFT::create()->detectAndCompute(image, noArray(), f.keypoints, f.descriptors);
+    beem::createPriorFeatures(detector)->detectAndCompute(image, noArray(), f.keypoints, f.descriptors);
     return f;
 }
 
@@ -306,19 +316,227 @@ void evaluate(const std::vector<LabelledWarp>& warps, int images,
                         e.second.n);
 }
 
+// Ticks at 1, 2 or 5 times a power of ten, about five over [0, top].
+std::vector<double> ticksTo(double top) {
+    const double raw = top / 5, power = std::pow(10.0, std::floor(std::log10(raw)));
+    const double step = raw / power < 1.5 ? power : raw / power < 3.5 ? 2 * power : 5 * power;
+    std::vector<double> t;
+    for (double v = 0; v <= top * (1 + 1e-9); v += step) t.push_back(std::round(v / step) * step);
+    return t;
+}
+
+benchmark_plot::Series curve(const std::string& name, const Scalar& color,
+                             const std::vector<Point2d>& points) {
+    benchmark_plot::Series s;
+    s.name = name;
+    s.color = color;
+    s.points = points;
+    s.markers = false;
+    return s;
+}
+
+benchmark_plot::Panel linearPanel(const std::string& title, const std::string& xLabel,
+                                  const std::string& yLabel, const std::vector<double>& xTicks, double yMax) {
+    benchmark_plot::Panel p;
+    p.title = title;
+    p.xLabel = xLabel;
+    p.yLabel = yLabel;
+    p.xTicks = xTicks;
+    p.logY = false;
+    p.yMin = 0;
+    p.yTicks = ticksTo(yMax);
+    p.yMax = std::max(yMax, p.yTicks.back());
+    return p;
+}
+
+// The plots of the paper's Figures 3 and 8 for a prior: <prefix>_ratios.png (the two ratio
+// densities; P_in(r) for several alpha, eq. 2) and <prefix>_pom.png (the CDF P_om of the outlier
+// models' support fraction; P_q as a function of N_best at |C| = 400 for I = 10, 100, 1000).
+void writePlots(const std::string& prefix, const std::string& name, const beem::RatioPrior& prior,
+                const beem::OutlierSupportDistribution& pom, double ratioThreshold, double supportLimit) {
+    // BGR: the two densities in blue and red, the families of curves in colours of their own.
+    const Scalar blue(200, 90, 30), red(40, 40, 210);
+    const Scalar colors[] = {Scalar(0, 170, 240), Scalar(60, 160, 60), Scalar(150, 60, 150),
+                             Scalar(110, 110, 0), Scalar(20, 20, 20)};
+    std::vector<Point2d> fin, fout;
+    double top = 0;
+    for (int k = 0; k <= 500; k++) {
+        const double r = k / 500.0;
+        fin.emplace_back(r, prior.inlierDensity(r));
+        fout.emplace_back(r, prior.outlierDensity(r));
+        top = std::max(top, std::max(fin.back().y, fout.back().y));
+    }
+    const std::vector<double> unit = {0, 0.2, 0.4, 0.6, 0.8, 1};
+    benchmark_plot::Panel densities =
+        linearPanel(format("(a) ratio densities (%zu inlier, %zu outlier ratios)",
+                           prior.inlierSamples().size(), prior.outlierSamples().size()),
+                    "distance ratio r", "density", unit, 1.05 * top);
+    densities.series.push_back(curve("f_in(r), inliers", blue, fin));
+    densities.series.push_back(curve("f_out(r), outliers", red, fout));
+    benchmark_plot::Panel pin = linearPanel(format("(b) P_in(r) for several alpha (r <= %g)", ratioThreshold),
+                                            "distance ratio r", "P_in", unit, 1.0);
+    const double alphas[] = {0.1, 0.25, 0.5, 0.75, 0.9};
+    for (int a = 0; a < 5; a++) {
+        std::vector<Point2d> pts;
+        for (int k = 0; k <= 400; k++) {
+            const double r = ratioThreshold * k / 400.0;
+            pts.emplace_back(r, prior.inlierProbability(r, alphas[a], 1, ratioThreshold));
+        }
+        pin.series.push_back(curve(format("P_in, alpha = %g", alphas[a]), colors[a], pts));
+    }
+    const std::string a = prefix + "_ratios.png", b = prefix + "_pom.png";
+    imwrite(a,
+            benchmark_plot::drawPlot({densities, pin}, name + ": distance-ratio prior (paper's Fig. 3)", ""));
+
+    std::vector<Point2d> cdf;
+    const double xMax = 0.05;
+    for (int k = 0; k <= 500; k++) {
+        const double f = xMax * k / 500.0;
+        cdf.emplace_back(f, pom.cdf(f, supportLimit));
+    }
+    benchmark_plot::Panel pomPanel = linearPanel(
+        format("(a) P_om, %zu outlier models (limit %g)", pom.samples().size(), supportLimit),
+        "support fraction i / N of an outlier model", "P_om", {0, 0.01, 0.02, 0.03, 0.04, 0.05}, 1.0);
+    pomPanel.series.push_back(curve("P_om(i / N)", blue, cdf));
+    const int n = 400;
+    benchmark_plot::Panel pq =
+        linearPanel("(b) P_q against N_best, |C| = 400", "N_best", "P_q", {0, 5, 10, 15, 20, 25, 30}, 1.0);
+    const int iterations[] = {10, 100, 1000};
+    for (int k = 0; k < 3; k++) {
+        std::vector<Point2d> pts;
+        for (int best = 0; best <= 30; best++)
+            pts.emplace_back(best, beem::modelQuality(pom, best, n, iterations[k], supportLimit));
+        pq.series.push_back(curve(format("P_q, I = %d", iterations[k]), colors[k + 1], pts));
+    }
+    imwrite(b,
+            benchmark_plot::drawPlot({pomPanel, pq}, name + ": outlier-model support (paper's Fig. 8)", ""));
+    std::printf("wrote %s and %s\n", a.c_str(), b.c_str());
+}
+
+// A pair of the user's with its labels: 1 inlier, 0 outlier, -1 ambiguous (in neither sample).
+struct UserCase {
+    std::string name;
+    beem::TwoViewCase c;
+    std::vector<int> labels;
+    bool unrelated = false;  // every match wrong: P_om's pairs
+};
+
+// Labels by a known F: inlier below the threshold (Sampson distance), outlier from 8 px, as the real
+// training pairs are labelled.
+std::vector<int> labelsByF(const beem::TwoViewCase& c, const Matx33d& F, double threshold) {
+    std::vector<int> labels(c.ratios.size());
+    for (size_t i = 0; i < labels.size(); i++) {
+        const double e = beem::sampsonDistance(F, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt));
+        labels[i] = e < threshold ? 1 : e < 8 ? -1 : 0;
+    }
+    return labels;
+}
+
+UserCase fromCase(const std::string& name, const beem::TwoViewCase& c, double threshold) {
+    UserCase u;
+    u.name = name;
+    u.c = c;
+    if (!c.labels.empty()) {
+        u.labels.resize(c.labels.size());
+        for (size_t i = 0; i < c.labels.size(); i++) u.labels[i] = c.labels[i] != beem::LABEL_OUTLIER;
+        u.unrelated = std::count(u.labels.begin(), u.labels.end(), 1) == 0;
+    } else if (!c.F.empty()) {
+        u.labels = labelsByF(c, Matx33d(c.F), threshold);
+    } else {
+        CV_Error_(Error::StsBadArg, ("%s has neither labels nor F: nothing to learn from", name.c_str()));
+    }
+    return u;
+}
+
+std::vector<std::string> splitList(const std::string& list) {
+    std::vector<std::string> out;
+    std::stringstream ss(list);
+    std::string item;
+    while (std::getline(ss, item, ','))
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+// Lines "image1 image2 geometry": geometry a FileStorage file with a node F (3x3, x2^T F x1 = 0) or
+// H (3x3, x2 ~ H x1, a plane), or "-" for two unrelated images; paths relative to the list's folder;
+// '#' starts a comment.
+std::vector<UserCase> readPairList(const std::string& list, int detector, double threshold) {
+    std::ifstream in(list);
+    if (!in) CV_Error_(Error::StsError, ("cannot read the pair list %s", list.c_str()));
+    const size_t slash = list.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "" : list.substr(0, slash + 1);
+    const auto resolve = [&](const std::string& f) { return f.empty() || f[0] == '/' ? f : dir + f; };
+    std::vector<UserCase> out;
+    std::string line;
+    while (std::getline(in, line)) {
+        line = line.substr(0, line.find('#'));
+        std::stringstream ss(line);
+        std::string a, b, g;
+        if (!(ss >> a)) continue;
+        if (!(ss >> b >> g))
+            CV_Error_(Error::StsParseError,
+                      ("%s: '%s' is not 'image1 image2 geometry'", list.c_str(), line.c_str()));
+        beem::TwoViewCase c = beem::matchImageFiles(resolve(a), resolve(b), 1, 1, detector);
+        UserCase u;
+        u.name = a + " / " + b;
+        if (g == "-") {
+            u.unrelated = true;
+            u.labels.assign(c.ratios.size(), 0);
+        } else {
+            FileStorage fs(resolve(g), FileStorage::READ);
+            if (!fs.isOpened()) CV_Error_(Error::StsError, ("cannot read %s", resolve(g).c_str()));
+            Mat F, H;
+            fs["F"] >> F;
+            fs["H"] >> H;
+            if (!F.empty()) {
+                F.convertTo(F, CV_64F);
+                u.labels = labelsByF(c, Matx33d(F), threshold);
+            } else if (!H.empty()) {
+                H.convertTo(H, CV_64F);
+                std::vector<uchar> ambiguous;
+                beem::labelByHomography(c, Matx33d(H), c.image2Size, 2, 10, &ambiguous);
+                u.labels.resize(c.ratios.size());
+                for (size_t i = 0; i < c.ratios.size(); i++)
+                    u.labels[i] = ambiguous[i] ? -1 : c.labels[i] == beem::LABEL_INLIER ? 1 : 0;
+            } else {
+                CV_Error_(Error::StsParseError, ("%s has no node F or H", resolve(g).c_str()));
+            }
+        }
+        u.c = c;
+        out.push_back(u);
+    }
+    return out;
+}
+
+// The inlier rate among the ratios <= threshold, ambiguous matches left out.
+double inlierRateOf(const UserCase& u, double threshold) {
+    int in = 0, out = 0;
+    for (size_t i = 0; i < u.labels.size(); i++)
+        if (u.c.ratios[i] <= threshold && u.labels[i] >= 0) (u.labels[i] ? in : out)++;
+    return in + out ? (double)in / (in + out) : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     const String keys =
         "{help h | | print this help}"
         "{data | | folder with the opencv-doc sample images (default: $BEEM_DATA_DIR or ~/.cache/beem/data)}"
-        "{out | beem_prior.yml | FileStorage file to write}"
-        "{inc | | also write the library's default_prior_data.inc here}"
-        "{threshold | 1.5 | threshold (px) at which P_om is learned}"
+        "{detector | SIFT | features: SIFT, ORB or AKAZE (beem::createPriorFeatures, matched by "
+        "matchFeatures)}"
+        "{out | beem_prior.yml | FileStorage file to write (YAML, JSON or XML by its extension)}"
+        "{inc | | also write the library's default prior include here (default_prior_data.inc for SIFT)}"
+        "{threshold | 1.5 | threshold (px) at which P_om is learned, and the inlier bound of pairs labelled "
+        "by F}"
         "{warps | 8 | random homography warps per image (sharp, degraded, tilted, tilted and degraded in "
         "turn)}"
         "{evaluate | | print the inlier-rate fit's errors on the warps, leaving each image out}"
         "{real-in-samples | false | also pool the real training pairs' ratios into S_in / S_out}"
+        "{cases | | your labelled case files, comma-separated: learn from them instead of the training "
+        "images}"
+        "{pairs | | a list of your image pairs with known geometry (lines 'image1 image2 geometry.yml|-')}"
+        "{plot | | write <plot>_ratios.png and <plot>_pom.png (the paper's Figures 3 and 8) of the prior}"
+        "{plot-prior | | plot this prior file (or 'shipped': the library's prior of --detector) and stop}"
         "{seed | 1 | random seed}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Learns the ratio densities and P_om samples of BEEM's priors from real images.");
@@ -326,12 +544,124 @@ int main(int argc, char** argv) {
         parser.printMessage();
         return 0;
     }
+    const int detector = beem::priorDetectorFromName(parser.get<std::string>("detector"));
+    if (detector < 0) {
+        std::fprintf(stderr, "--detector=%s: SIFT, ORB or AKAZE\n",
+                     parser.get<std::string>("detector").c_str());
+        return 2;
+    }
+    const std::string detectorName = beem::priorDetectorName(detector);
     std::string dir = parser.get<std::string>("data");
     if (dir.empty()) dir = beem::sampleDataDir();
     const double threshold = parser.get<double>("threshold");
     const double offset = BEEMParams().pointOffset;
+    const double ratioThreshold = BEEMParams().ratioThreshold,
+                 supportLimit = BEEMParams().outlierSupportLimit;
     RNG rng((uint64)parser.get<int>("seed"));
 
+    if (parser.has("plot-prior")) {
+        const std::string file = parser.get<std::string>("plot-prior");
+        const std::string prefix = parser.has("plot") ? parser.get<std::string>("plot") : "beem_prior";
+        if (file == "shipped") {
+            writePlots(prefix, detectorName + " (shipped)", *beem::RatioPrior::createDefault(detector),
+                       *beem::OutlierSupportDistribution::createDefault(detector), ratioThreshold,
+                       supportLimit);
+        } else {
+            writePlots(prefix, file, *beem::RatioPrior::load(file),
+                       *beem::OutlierSupportDistribution::load(file), ratioThreshold, supportLimit);
+        }
+        return 0;
+    }
+
+    if (parser.has("cases") || parser.has("pairs")) {
+        // Calibration on the user's own pairs.
+        std::vector<UserCase> cases;
+        for (const std::string& f : splitList(parser.get<std::string>("cases")))
+            cases.push_back(fromCase(f, beem::readCase(f), threshold));
+        if (parser.has("pairs")) {
+            const std::vector<UserCase> p =
+                readPairList(parser.get<std::string>("pairs"), detector, threshold);
+            cases.insert(cases.end(), p.begin(), p.end());
+        }
+        std::vector<float> in, out, pom;
+        for (const UserCase& u : cases) {
+            int counts[3] = {0, 0, 0};
+            for (int l : u.labels) counts[l + 1]++;
+            std::printf("%s: %zu matches, %s%d inliers, %d outliers, %d ambiguous\n", u.name.c_str(),
+                        u.c.ratios.size(), u.unrelated ? "unrelated, " : "", counts[2], counts[1], counts[0]);
+            if (u.unrelated) continue;
+            for (size_t i = 0; i < u.labels.size(); i++)
+                if (u.labels[i] == 1)
+                    in.push_back(u.c.ratios[i]);
+                else if (u.labels[i] == 0)
+                    out.push_back(u.c.ratios[i]);
+        }
+        if (in.size() < 10 || out.size() < 10) {
+            std::fprintf(stderr, "%zu inlier and %zu outlier ratios: at least 10 of each are needed\n",
+                         in.size(), out.size());
+            return 1;
+        }
+        // P_om from the wrong matches: of the unrelated pairs, or else the outliers of the labelled ones.
+        const bool anyUnrelated =
+            std::any_of(cases.begin(), cases.end(), [](const UserCase& u) { return u.unrelated; });
+        for (const UserCase& u : cases) {
+            if (anyUnrelated && !u.unrelated) continue;
+            beem::TwoViewCase wrong;
+            for (size_t i = 0; i < u.labels.size(); i++)
+                if (u.labels[i] == 0 && u.c.ratios[i] <= ratioThreshold) {
+                    wrong.keypoints1.push_back(u.c.keypoints1[i]);
+                    wrong.keypoints2.push_back(u.c.keypoints2[i]);
+                    wrong.ratios.push_back(u.c.ratios[i]);
+                }
+            collectOutlierSupport(wrong, threshold, offset, 2000, rng, pom);
+        }
+        std::printf(
+            "P_om from the %s: %zu outlier models\n",
+            anyUnrelated ? "unrelated pairs" : "outliers of the labelled pairs (no unrelated pair given)",
+            pom.size());
+        const beem::RatioPrior prior(subsample(in, 3000, rng), subsample(out, 6000, rng));
+        const beem::OutlierSupportDistribution support(subsample(pom, 6000, rng));
+        // alpha-hat of each labelled pair with a prior learned without it.
+        double sum = 0;
+        int fitted = 0;
+        for (size_t k = 0; k < cases.size(); k++) {
+            if (cases[k].unrelated) continue;
+            std::vector<float> in2, out2;
+            for (size_t j = 0; j < cases.size(); j++) {
+                if (j == k || cases[j].unrelated) continue;
+                for (size_t i = 0; i < cases[j].labels.size(); i++)
+                    if (cases[j].labels[i] == 1)
+                        in2.push_back(cases[j].c.ratios[i]);
+                    else if (cases[j].labels[i] == 0)
+                        out2.push_back(cases[j].c.ratios[i]);
+            }
+            if (in2.size() < 10 || out2.size() < 10) continue;
+            const beem::RatioPrior without(subsample(in2, 3000, rng), subsample(out2, 6000, rng));
+            const double truth = inlierRateOf(cases[k], ratioThreshold);
+            const double estimate =
+                without.fitInlierRateEM(cases[k].c.ratios, ratioThreshold, 20, true).alpha;
+            std::printf("  %s: alpha %.3f, alpha-hat %.3f with the prior of the other pairs\n",
+                        cases[k].name.c_str(), truth, estimate);
+            sum += std::abs(estimate - truth);
+            fitted++;
+        }
+        if (fitted)
+            std::printf("mean |alpha-hat - alpha|, each pair left out: %.3f over %d pairs\n", sum / fitted,
+                        fitted);
+        {
+            FileStorage fs(parser.get<std::string>("out"), FileStorage::WRITE);
+            fs << "detector" << detectorName;
+            prior.write(fs);
+            support.write(fs);
+        }
+        std::printf("wrote %s: %zu inlier, %zu outlier ratios, %zu outlier-model supports\n",
+                    parser.get<std::string>("out").c_str(), prior.inlierSamples().size(),
+                    prior.outlierSamples().size(), support.samples().size());
+        if (parser.has("plot"))
+            writePlots(parser.get<std::string>("plot"), parser.get<std::string>("out"), prior, support,
+                       ratioThreshold, supportLimit);
+        return 0;
+    }
     const std::vector<std::string> images = beem::priorTrainingWarpImages();
     const bool realInSamples = parser.get<bool>("real-in-samples");
     std::vector<LabelledWarp> warps;
@@ -350,7 +680,7 @@ int main(int argc, char** argv) {
                 d.seed = rng.next();
             }
             beem::TwoViewCase original;
-            beem::matchDegraded(img, warped, d, original);
+            beem::matchDegraded(img, warped, d, original, detector);
             LabelledWarp lw = labelWarp(original, H, img.size());
             lw.image = (int)k;
             lw.degraded = w % 2;
@@ -363,7 +693,8 @@ int main(int argc, char** argv) {
     // under the ratio threshold): inlier below 1.5 px Sampson distance, outlier from 8 px, as the
     // chessboard rig's pairs; ambiguous in between. Kind 4; left out with their first image.
     for (const auto& pair : beem::priorTrainingRealPairs()) {
-        const beem::TwoViewCase c = beem::matchImageFiles(dir + "/" + pair.first, dir + "/" + pair.second);
+        const beem::TwoViewCase c =
+            beem::matchImageFiles(dir + "/" + pair.first, dir + "/" + pair.second, 1, 1, detector);
         std::vector<Point2f> p1, p2;
         for (size_t i = 0; i < c.ratios.size(); i++)
             if (c.ratios[i] <= 0.8f) {
@@ -397,7 +728,8 @@ int main(int argc, char** argv) {
     if (parser.has("evaluate")) {
         std::vector<beem::TwoViewCase> unrelated;
         for (const auto& pair : beem::priorTrainingUnrelatedPairs())
-            unrelated.push_back(beem::matchImageFiles(dir + "/" + pair.first, dir + "/" + pair.second));
+            unrelated.push_back(
+                beem::matchImageFiles(dir + "/" + pair.first, dir + "/" + pair.second, 1, 1, detector));
         evaluate(warps, (int)images.size(), unrelated, rng);
         return 0;
     }
@@ -410,9 +742,10 @@ int main(int argc, char** argv) {
                 out.push_back(w.ratios[i]);
     std::printf("warps: %zu inlier, %zu outlier ratios\n", in.size(), out.size());
     for (const auto& pair : beem::priorTrainingUnrelatedPairs()) {
-        const Features f1 = detect(load(dir, pair.first)), f2 = detect(load(dir, pair.second));
+        const Features f1 = detect(detector, load(dir, pair.first)),
+                       f2 = detect(detector, load(dir, pair.second));
         const beem::TwoViewCase c =
-            beem::matchDescriptors(f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors);
+            beem::matchFeatures(detector, f1.keypoints, f1.descriptors, f2.keypoints, f2.descriptors);
         collectOutlierSupport(c, threshold, offset, 2000, rng, pom);
         std::printf("%s vs %s: %zu matches, %zu outlier models so far\n", pair.first.c_str(),
                     pair.second.c_str(), c.ratios.size(), pom.size());
@@ -430,14 +763,16 @@ int main(int argc, char** argv) {
     beem::OutlierSupportDistribution support(pomSample);
     {
         FileStorage fs(parser.get<std::string>("out"), FileStorage::WRITE);
+        fs << "detector" << detectorName;
         prior.write(fs);
         support.write(fs);
     }
     if (parser.has("inc")) {
         std::ofstream f(parser.get<std::string>("inc"));
-        f << "// Generated by samples/beem_learn_prior --warps=" << parser.get<int>("warps")
-          << " --seed=" << parser.get<int>("seed") << " --threshold=" << threshold
-          << (realInSamples ? " --real-in-samples=true" : "")
+        f << "// Generated by samples/beem_learn_prior "
+          << (detector != beem::DETECTOR_SIFT ? "--detector=" + detectorName + " " : std::string())
+          << "--warps=" << parser.get<int>("warps") << " --seed=" << parser.get<int>("seed")
+          << " --threshold=" << threshold << (realInSamples ? " --real-in-samples=true" : "")
           << " --inc=<this file>\n"
              "// from the training images of Debian's opencv-doc (doc/priors.md), none of which a test "
              "reads:\n"
@@ -450,6 +785,9 @@ int main(int argc, char** argv) {
         }
         f << ";\n// P_om from the unrelated pairs\n//  ";
         for (const auto& p : beem::priorTrainingUnrelatedPairs()) f << " " << p.first << "/" << p.second;
+        if (detector != beem::DETECTOR_SIFT)
+            f << ".\n// Features: beem::createPriorFeatures(DETECTOR_" << detectorName
+              << "), matched by beem::ratioMatch (default parameters)";
         f << ".\n// Do not edit; run the tool again.\n";
         f << "const char* const kDefaultPriorTrainingImages[] = {";
         const std::vector<std::string> all = beem::priorTrainingImages();
@@ -461,5 +799,8 @@ int main(int argc, char** argv) {
     }
     std::printf("wrote %s: %zu inlier, %zu outlier ratios, %zu outlier-model supports\n",
                 parser.get<std::string>("out").c_str(), in.size(), out.size(), pomSample.size());
+    if (parser.has("plot"))
+        writePlots(parser.get<std::string>("plot"), detectorName + " prior of the training images", prior,
+                   support, ratioThreshold, supportLimit);
     return 0;
 }

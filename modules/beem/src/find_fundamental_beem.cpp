@@ -26,7 +26,8 @@ BEEMParams::BEEMParams()
       screenLocalHypotheses(true),
       exploitSetsOnce(true),
       sweepIfDegenerate(true),
-      exploitationRestartGain(0.01) {}
+      exploitationRestartGain(0.01),
+      detector(beem::DETECTOR_SIFT) {}
 
 BEEMReport::BEEMReport()
     : sampleKind(SAMPLE_2SIFT),
@@ -91,6 +92,11 @@ void checkParams(const BEEMParams& p) {
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: exploitationRestartGain = %g must be in [0, 1)",
                    p.exploitationRestartGain));
+    if (p.detector < beem::DETECTOR_SIFT || p.detector > beem::DETECTOR_AKAZE)
+        CV_Error_(Error::StsOutOfRange,
+                  ("findFundamentalMatBEEM: detector = %d must be a beem::PriorDetector (DETECTOR_SIFT = 0, "
+                   "DETECTOR_ORB = 1, DETECTOR_AKAZE = 2)",
+                   p.detector));
     if (p.refineIterations < 0 || p.refineIterations > 1000)
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: refineIterations = %d must be in [0, 1000]", p.refineIterations));
@@ -256,13 +262,13 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
     report.sampleKind = pointSamples ? BEEMReport::SAMPLE_POINTS : BEEMReport::SAMPLE_2SIFT;
     report.usedCorrespondences = (int)corr.size();
     const Ptr<beem::RatioPrior> prior =
-        params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault();
+        params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault(params.detector);
     // The learned P_om is of chance supports of 2-SIFT hypotheses; point samples use the paper's
     // limit alone (a distribution without samples).
     const Ptr<beem::OutlierSupportDistribution> pom =
         pointSamples            ? makePtr<beem::OutlierSupportDistribution>(std::vector<float>())
         : params.outlierSupport ? params.outlierSupport
-                                : beem::OutlierSupportDistribution::createDefault();
+                                : beem::OutlierSupportDistribution::createDefault(params.detector);
 
     beem::InlierRateFit fit;
     if (havePrior) {

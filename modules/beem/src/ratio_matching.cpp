@@ -163,5 +163,21 @@ void ratioMatch(const std::vector<KeyPoint>& queryKeypoints, InputArray queryDes
     fromKnnMatches(queryKeypoints, trainKeypoints, knn, keypoints1, keypoints2, ratios, matches);
 }
 
+Ptr<Feature2D> createPriorFeatures(int detector) {
+    switch (detector) {
+        case DETECTOR_SIFT:
+            return SIFT::create();
+        case DETECTOR_ORB:
+            return ORB::create(5000);
+        case DETECTOR_AKAZE:
+            return AKAZE::create();
+        default:
+            CV_Error_(Error::StsOutOfRange,
+                      ("createPriorFeatures: detector = %d is not a beem::PriorDetector (DETECTOR_SIFT = 0, "
+                       "DETECTOR_ORB = 1, DETECTOR_AKAZE = 2)",
+                       detector));
+    }
+}
+
 }  // namespace beem
 }  // namespace cv

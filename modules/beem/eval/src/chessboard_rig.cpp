@@ -243,14 +243,14 @@ TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double th
 }
 
 TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold,
-                               const Degradation& degradation2, std::vector<uchar>* ambiguous) {
+                               const Degradation& degradation2, std::vector<uchar>* ambiguous, int detector) {
     CV_Assert(index < rig.pairs.size() && !rig.F.empty());
     const ChessboardPair& pair = rig.pairs[index];
     Mat image1, image2;
     undistort(readGray(pair.image1), image1, rig.cameraMatrix1, rig.distCoeffs1, rig.cameraMatrix1);
     undistort(readGray(pair.image2), image2, rig.cameraMatrix2, rig.distCoeffs2, rig.cameraMatrix2);
     TwoViewCase original;
-    TwoViewCase c = matchDegraded(image1, image2, degradation2, original);
+    TwoViewCase c = matchDegraded(image1, image2, degradation2, original, detector);
     std::vector<Point2f> board;
     convexHull(pair.corners1, board);
     const LabelCounts n = labelByEpipolarDistance(original, rig.F, threshold, board);
@@ -266,10 +266,10 @@ TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double th
     c.image1 = pair.image1.substr(pair.image1.find_last_of("/\\") + 1);
     c.image2 = pair.image2.substr(pair.image2.find_last_of("/\\") + 1);
     c.description = format(
-        "chessboard pair %s / %s, undistorted, image 2 degraded (%s); labels by Sampson distance < %g px "
-        "to the rig's F: %d board inliers (label 2), %d off-board inliers, %d outliers",
-        c.image1.c_str(), c.image2.c_str(), degradation2.describe().c_str(), threshold, n.degenerate,
-        n.inliers, n.outliers);
+        "chessboard pair %s / %s, %s, undistorted, image 2 degraded (%s); labels by Sampson distance < %g "
+        "px to the rig's F: %d board inliers (label 2), %d off-board inliers, %d outliers",
+        c.image1.c_str(), c.image2.c_str(), priorDetectorName(detector).c_str(),
+        degradation2.describe().c_str(), threshold, n.degenerate, n.inliers, n.outliers);
     return c;
 }
 

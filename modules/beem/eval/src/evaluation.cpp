@@ -97,7 +97,7 @@ void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio, 
 }
 
 MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
-                    double ratioThreshold) {
+                    double ratioThreshold, int priorDetector) {
     CV_Assert(method >= 0 && method < METHOD_COUNT);
     const int n = (int)c.ratios.size();
     MethodRun run;
@@ -109,6 +109,7 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         params.maxIterations = maxIters;
         params.randomSeed = seed;
         params.ratioThreshold = ratioThreshold;
+        params.detector = priorDetector;
         BEEMReport report;
         Mat mask;
         tm.start();

@@ -21,8 +21,8 @@ std::string sampleDataDir() {
     return std::string(home ? home : ".") + "/.cache/beem/data";
 }
 
-static void detectSift(const Mat& image, double scale, std::vector<KeyPoint>& keypoints, Mat& descriptors,
-                       Size& size) {
+static void detectFeatures(int detector, const Mat& image, double scale, std::vector<KeyPoint>& keypoints,
+                           Mat& descriptors, Size& size) {
     CV_Assert(!image.empty() && scale > 0);
     Mat gray;
     if (image.channels() == 1)
@@ -33,16 +33,27 @@ static void detectSift(const Mat& image, double scale, std::vector<KeyPoint>& ke
     // SIFT keypoints a finer image would not have.
     if (scale != 1) resize(gray, gray, Size(), scale, scale, INTER_AREA);
     size = gray.size();
-    SIFT::create()->detectAndCompute(gray, noArray(), keypoints, descriptors);
+    createPriorFeatures(detector)->detectAndCompute(gray, noArray(), keypoints, descriptors);
 }
 
-TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1, double scale2) {
+TwoViewCase matchFeatures(int detector, const std::vector<KeyPoint>& keypoints1, const Mat& descriptors1,
+                          const std::vector<KeyPoint>& keypoints2, const Mat& descriptors2) {
+    if (detector == DETECTOR_SIFT)
+        return matchDescriptors(keypoints1, descriptors1, keypoints2, descriptors2);
+    TwoViewCase c;
+    std::vector<DMatch> matches;
+    ratioMatch(keypoints1, descriptors1, keypoints2, descriptors2, c.keypoints1, c.keypoints2, c.ratios,
+               matches);
+    return c;
+}
+
+TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1, double scale2, int detector) {
     std::vector<KeyPoint> k1, k2;
     Mat d1, d2;
     Size s1, s2;
-    detectSift(image1, scale1, k1, d1, s1);
-    detectSift(image2, scale2, k2, d2, s2);
-    TwoViewCase c = matchDescriptors(k1, d1, k2, d2);
+    detectFeatures(detector, image1, scale1, k1, d1, s1);
+    detectFeatures(detector, image2, scale2, k2, d2, s2);
+    TwoViewCase c = matchFeatures(detector, k1, d1, k2, d2);
     c.image1Size = s1;
     c.image2Size = s2;
     return c;
@@ -63,10 +74,10 @@ static Mat readImage(const std::string& path, int flags) {
     return image;
 }
 
-TwoViewCase matchImageFiles(const std::string& path1, const std::string& path2, double scale1,
-                            double scale2) {
-    TwoViewCase c =
-        matchImages(readImage(path1, IMREAD_GRAYSCALE), readImage(path2, IMREAD_GRAYSCALE), scale1, scale2);
+TwoViewCase matchImageFiles(const std::string& path1, const std::string& path2, double scale1, double scale2,
+                            int detector) {
+    TwoViewCase c = matchImages(readImage(path1, IMREAD_GRAYSCALE), readImage(path2, IMREAD_GRAYSCALE),
+                                scale1, scale2, detector);
     c.image1 = baseName(path1);
     c.image2 = baseName(path2);
     return c;
@@ -171,8 +182,9 @@ Matx33d degradedToOriginal(const Degradation& d) {
     return Matx33d(1 / s, 0, t, 0, 1 / s, t, 0, 0, 1);
 }
 
-TwoViewCase matchDegraded(const Mat& image1, const Mat& image2, const Degradation& d, TwoViewCase& original) {
-    TwoViewCase c = matchImages(image1, degradeImage(image2, d));
+TwoViewCase matchDegraded(const Mat& image1, const Mat& image2, const Degradation& d, TwoViewCase& original,
+                          int detector) {
+    TwoViewCase c = matchImages(image1, degradeImage(image2, d), 1, 1, detector);
     original = c;
     const Matx33d A = degradedToOriginal(d);
     for (KeyPoint& k : original.keypoints2) {
@@ -195,12 +207,12 @@ static Mat readGrayAtScale(const std::string& path, double scale) {
 }
 
 TwoViewCase makeAloeCase(const std::string& dataDir, double scale, const Degradation& degradation2,
-                         std::vector<uchar>* ambiguous) {
+                         std::vector<uchar>* ambiguous, int detector) {
     const Mat gt = readImage(dataDir + "/aloeGT.png", IMREAD_UNCHANGED);
     const Mat left = readGrayAtScale(dataDir + "/aloeL.jpg", scale);
     const Mat right = readGrayAtScale(dataDir + "/aloeR.jpg", scale);
     TwoViewCase original;
-    TwoViewCase c = matchDegraded(left, right, degradation2, original);
+    TwoViewCase c = matchDegraded(left, right, degradation2, original, detector);
     const double tIn = 2, tOut = 8;
     const LabelCounts n = labelByDisparity(original, gt, scale, tIn, tOut);
     carryLabels(original, degradation2, c);
@@ -223,9 +235,10 @@ TwoViewCase makeAloeCase(const std::string& dataDir, double scale, const Degrada
     c.image1 = "aloeL.jpg";
     c.image2 = "aloeR.jpg";
     c.description = format(
-        "aloe, SIFT at scale %g, aloeR degraded (%s); labels from aloeGT: %d inliers (<= %g px), %d "
+        "aloe, %s at scale %g, aloeR degraded (%s); labels from aloeGT: %d inliers (<= %g px), %d "
         "outliers (> %g px), %d ambiguous kept as label 0",
-        scale, degradation2.describe().c_str(), n.inliers, tIn, n.outliers, tOut, n.ambiguous);
+        priorDetectorName(detector).c_str(), scale, degradation2.describe().c_str(), n.inliers, tIn,
+        n.outliers, tOut, n.ambiguous);
     return c;
 }
 
@@ -256,7 +269,7 @@ LabelCounts labelByHomography(TwoViewCase& c, const Matx33d& H, Size image2Size,
 }
 
 TwoViewCase makeGrafCase(const std::string& dataDir, const Degradation& degradation2,
-                         std::vector<uchar>* ambiguous) {
+                         std::vector<uchar>* ambiguous, int detector) {
     const Mat g1 = readImage(dataDir + "/graf1.png", IMREAD_GRAYSCALE);
     const Mat g3 = readImage(dataDir + "/graf3.png", IMREAD_GRAYSCALE);
     FileStorage fs(dataDir + "/H1to3p.xml", FileStorage::READ);
@@ -264,7 +277,7 @@ TwoViewCase makeGrafCase(const std::string& dataDir, const Degradation& degradat
     if (fs.isOpened()) fs.getFirstTopLevelNode() >> H;
     if (H.empty()) CV_Error(Error::StsObjectNotFound, "cannot read " + dataDir + "/H1to3p.xml");
     TwoViewCase original;
-    TwoViewCase c = matchDegraded(g1, g3, degradation2, original);
+    TwoViewCase c = matchDegraded(g1, g3, degradation2, original, detector);
     const double tIn = 2, tOut = 10;
     const LabelCounts n = labelByHomography(original, Matx33d(H), g3.size(), tIn, tOut, ambiguous);
     carryLabels(original, degradation2, c);
@@ -272,9 +285,10 @@ TwoViewCase makeGrafCase(const std::string& dataDir, const Degradation& degradat
     c.image1 = "graf1.png";
     c.image2 = "graf3.png";
     c.description = format(
-        "graf1 / graf3, graf3 degraded (%s); labels from H1to3p: %d inliers (<= %g px), %d outliers "
+        "graf1 / graf3, %s, graf3 degraded (%s); labels from H1to3p: %d inliers (<= %g px), %d outliers "
         "(> %g px or no true match), %d ambiguous kept as label 0",
-        degradation2.describe().c_str(), n.inliers, tIn, n.outliers, tOut, n.ambiguous);
+        priorDetectorName(detector).c_str(), degradation2.describe().c_str(), n.inliers, tIn, n.outliers,
+        tOut, n.ambiguous);
     return c;
 }
 
@@ -334,8 +348,8 @@ std::vector<std::string> accuracyTestImages() {
 }
 
 TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2, double scale1,
-                              double scale2) {
-    TwoViewCase c = matchImageFiles(path1, path2, scale1, scale2);
+                              double scale2, int detector) {
+    TwoViewCase c = matchImageFiles(path1, path2, scale1, scale2, detector);
     c.labels.assign(c.ratios.size(), LABEL_OUTLIER);
     c.description =
         format("unrelated pair %s / %s: every match is wrong", c.image1.c_str(), c.image2.c_str());

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "opencv2/beem/matching.hpp"
+#include "opencv2/beem/prior.hpp"
 
 /**
 @defgroup beem Balanced Exploration and Exploitation Model search (BEEM)
@@ -136,9 +137,20 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         every gain restarts the count, as in the paper. Default 0.01. */
     CV_PROP_RW double exploitationRestartGain;
 
-    /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
+    /** The detector of the keypoints and descriptors (a beem::PriorDetector: beem::DETECTOR_SIFT,
+        DETECTOR_ORB or DETECTOR_AKAZE), whose shipped priors are used where ratioPrior or
+        outlierSupport is empty. The ratios of binary descriptors (Hamming distance) are distributed
+        otherwise than SIFT's, and their keypoints' chance supports too: doc/priors.md has both, and
+        what a mismatched prior costs. Default beem::DETECTOR_SIFT. */
+    CV_PROP_RW int detector;
+
+    /** Ratio densities; empty (the default) means the shipped prior of `detector`
+        (beem::RatioPrior::createDefault(detector)). beem::RatioPrior::load reads one that
+        samples/beem_learn_prior learned (doc/priors.md, "Calibrating for a new detector"). */
     Ptr<beem::RatioPrior> ratioPrior;
-    /** P_om; empty means the shipped default (beem::OutlierSupportDistribution::createDefault()). */
+    /** P_om; empty (the default) means the shipped distribution of `detector`
+        (beem::OutlierSupportDistribution::createDefault(detector)); beem::OutlierSupportDistribution::load
+        reads it from the same file as the ratio densities. */
     Ptr<beem::OutlierSupportDistribution> outlierSupport;
 };
 

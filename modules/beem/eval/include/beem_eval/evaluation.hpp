@@ -60,9 +60,12 @@ void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio, 
 
     FM_LMEDS has no threshold: its own mask keeps every point under a multiple of the median error,
     which is most of the points once more than half are outliers. Its mask here is therefore the
-    consensus set of its F at @p threshold (Sampson distance of the points), as BEEM's is. */
+    consensus set of its F at @p threshold (Sampson distance of the points), as BEEM's is.
+
+    @p priorDetector: BEEMParams::detector of BEEM's run (the shipped prior it uses; a
+    beem::PriorDetector), whatever features the case has. */
 MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
-                    double ratioThreshold = 0.8);
+                    double ratioThreshold = 0.8, int priorDetector = 0);
 
 /** @brief How good an estimate is on a labelled case. */
 struct CaseScore {

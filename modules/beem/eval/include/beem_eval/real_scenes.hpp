@@ -2,6 +2,7 @@
 #ifndef BEEM_EVAL_REAL_SCENES_HPP
 #define BEEM_EVAL_REAL_SCENES_HPP
 
+#include <opencv2/beem/prior.hpp>
 #include <opencv2/beem/two_view_case.hpp>
 #include <opencv2/core.hpp>
 #include <string>
@@ -14,17 +15,25 @@ namespace beem {
     scripts/setup.sh puts them). */
 std::string sampleDataDir();
 
-/** @brief Putative SIFT correspondences of two images: cv::SIFT::create() on each image (converted to
-grayscale and, when its scale is not 1, resized by it with INTER_AREA), then matchDescriptors.
+/** @brief Putative correspondences of two sets of features of @p detector (a beem::PriorDetector),
+matched as its shipped prior was learned: SIFT by matchDescriptors, ORB and AKAZE by ratioMatch with
+its default parameters. */
+TwoViewCase matchFeatures(int detector, const std::vector<KeyPoint>& keypoints1, const Mat& descriptors1,
+                          const std::vector<KeyPoint>& keypoints2, const Mat& descriptors2);
+
+/** @brief Putative correspondences of two images: the features of @p detector
+(beem::createPriorFeatures; default SIFT) on each image (converted to grayscale and, when its scale
+is not 1, resized by it with INTER_AREA), then matchFeatures.
 
 Keypoints are in the pixel coordinates of the resized images, whose sizes are stored in the case.
 Same images, same case. */
-TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1 = 1, double scale2 = 1);
+TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1 = 1, double scale2 = 1,
+                        int detector = DETECTOR_SIFT);
 
 /** matchImages on two image files; throws cv::Exception naming a file that cannot be read. The case's
     image1 / image2 are the file names without their folder. */
 TwoViewCase matchImageFiles(const std::string& path1, const std::string& path2, double scale1 = 1,
-                            double scale2 = 1);
+                            double scale2 = 1, int detector = DETECTOR_SIFT);
 
 /** The fundamental matrix of a rectified pair, x_R = x_L - d, y_R = y_L: x2^T F x1 = y1 - y2 = 0 with
     F = [[0, 0, 0], [0, 0, -1], [0, 1, 0]]. */
@@ -92,16 +101,18 @@ Matx33d degradedToOriginal(const Degradation& d);
 @p original receives the same case with those keypoints moved to image 2's original frame
 (positions through degradedToOriginal, sizes divided by the scale), to be labelled by a geometry of
 the original images; carryLabels then gives the result its labels and F. */
-TwoViewCase matchDegraded(const Mat& image1, const Mat& image2, const Degradation& d, TwoViewCase& original);
+TwoViewCase matchDegraded(const Mat& image1, const Mat& image2, const Degradation& d, TwoViewCase& original,
+                          int detector = DETECTOR_SIFT);
 /** Copies the labels of @p original (as from matchDegraded) to @p c, and its F, if any, as
     A^T F with A = degradedToOriginal(d). */
 void carryLabels(const TwoViewCase& original, const Degradation& d, TwoViewCase& c);
 
 /** makeAloeCase with aloeR degraded by @p degradation2 after the resize by @p scale, the labels
     carried over through degradedToOriginal. @p ambiguous (optional) receives per correspondence
-    whether the labelling left it ambiguous (labelled 0, but neither clearly right nor wrong). */
+    whether the labelling left it ambiguous (labelled 0, but neither clearly right nor wrong).
+    @p detector: the features matched (a beem::PriorDetector, matchImages). */
 TwoViewCase makeAloeCase(const std::string& dataDir, double scale, const Degradation& degradation2,
-                         std::vector<uchar>* ambiguous = nullptr);
+                         std::vector<uchar>* ambiguous = nullptr, int detector = DETECTOR_SIFT);
 
 /** @brief Labels correspondences by the homography @p H (x2 ~ H x1) of a planar scene: inlier (1) when
 keypoints2's point is within @p inlierTolerance px of H x1, outlier beyond @p outlierTolerance or
@@ -114,10 +125,10 @@ LabelCounts labelByHomography(TwoViewCase& c, const Matx33d& H, Size image2Size,
 /** @brief graf1.png / graf3.png of @p dataDir (a painted wall, 40 degrees apart) with image 2
 degraded by @p degradation2, labelled by labelByHomography with H1to3p.xml, tolerances 2 and 10 px
 (of the original images). A planar scene: the case is for the inlier rate of the ratios, not for F
-(c.F is empty). */
+(c.F is empty). @p detector: the features matched (a beem::PriorDetector, matchImages). */
 TwoViewCase makeGrafCase(const std::string& dataDir = sampleDataDir(),
                          const Degradation& degradation2 = Degradation(),
-                         std::vector<uchar>* ambiguous = nullptr);
+                         std::vector<uchar>* ambiguous = nullptr, int detector = DETECTOR_SIFT);
 
 /** @brief The inner chessboard corners found in both images of one stereo pair. */
 struct ChessboardPair {
@@ -178,14 +189,16 @@ TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double th
 /** makeChessboardCase with the undistorted image 2 degraded by @p degradation2, the labels carried
     over through degradedToOriginal. @p ambiguous (optional) marks the outliers whose Sampson
     distance to the rig's F (in the original images) is below 8 px, the outlier tolerance of the
-    aloe case: neither clearly right nor clearly wrong. */
+    aloe case: neither clearly right nor clearly wrong. @p detector: the features matched (a
+    beem::PriorDetector, matchImages). */
 TwoViewCase makeChessboardCase(const ChessboardRig& rig, size_t index, double threshold,
-                               const Degradation& degradation2, std::vector<uchar>* ambiguous = nullptr);
+                               const Degradation& degradation2, std::vector<uchar>* ambiguous = nullptr,
+                               int detector = DETECTOR_SIFT);
 
 /** @brief A pair of unrelated images: SIFT matches (matchImageFiles), every one labelled outlier, no F.
 The right answer of an estimator is no model at all. */
 TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2, double scale1 = 1,
-                              double scale2 = 1);
+                              double scale2 = 1, int detector = DETECTOR_SIFT);
 
 /** @brief The image files of opencv-doc that samples/beem_learn_prior learns the default priors
 from (doc/priors.md): single images warped onto themselves, and the images of the unrelated pairs

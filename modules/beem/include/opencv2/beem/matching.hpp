@@ -92,6 +92,13 @@ CV_EXPORTS_W void ratioMatch(const std::vector<KeyPoint>& queryKeypoints, InputA
                              CV_OUT std::vector<DMatch>& matches,
                              const RatioMatcherParams& params = RatioMatcherParams());
 
+/** @brief The detector and descriptor of a beem::PriorDetector, with the settings its shipped prior
+was learned with: cv::SIFT::create(), cv::ORB::create(5000) (OpenCV's default of 500 features is
+too few for a fundamental matrix on a megapixel image), cv::AKAZE::create(). The shipped priors
+describe these; other settings shift the ratios and call for a prior of their own
+(samples/beem_learn_prior). Throws cv::Exception for another value. */
+CV_EXPORTS_W Ptr<Feature2D> createPriorFeatures(int detector);
+
 //! @}
 }  // namespace beem
 }  // namespace cv

@@ -10,6 +10,22 @@ namespace beem {
 //! @addtogroup beem_prior
 //! @{
 
+/** @brief The detectors (and descriptors) whose priors the module ships, learned with the module's
+own matchers from the training images of doc/priors.md. The prior of a detector describes its ratios
+and the chance supports of its keypoints: Hamming ratios of binary descriptors are distributed
+otherwise than SIFT's L2 ratios. createFeatures() makes each detector with the settings it was learned
+with. */
+enum PriorDetector {
+    DETECTOR_SIFT = 0,  //!< cv::SIFT::create(), matched by matchDescriptors (FLANN kd-trees, L2)
+    DETECTOR_ORB = 1,   //!< cv::ORB::create(5000), matched by ratioMatch (LSH, Hamming)
+    DETECTOR_AKAZE = 2  //!< cv::AKAZE::create(), matched by ratioMatch (LSH, Hamming)
+};
+
+/** "SIFT", "ORB" or "AKAZE"; throws cv::Exception for any other value. */
+CV_EXPORTS String priorDetectorName(int detector);
+/** The PriorDetector of a name as priorDetectorName writes it (any case), or -1. */
+CV_EXPORTS int priorDetectorFromName(const String& name);
+
 /** @brief Result of fitting the inlier rate alpha of a mixture of ratio distributions. */
 struct CV_EXPORTS InlierRateFit {
     double alpha = 0;     //!< alpha-hat, in [0, 1]
@@ -31,10 +47,11 @@ public:
         @param outlierRatios S_out, ratios of known outliers in [0, 1] (at least 10) */
     RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
 
-    /** The samples shipped with the module, learned from the real image pairs of opencv-doc
-        (one shared instance). */
-    static Ptr<RatioPrior> createDefault();
-    /** Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file. */
+    /** The samples shipped with the module for @p detector (a PriorDetector), learned from the
+        training images of opencv-doc (doc/priors.md); one shared instance per detector. */
+    static Ptr<RatioPrior> createDefault(int detector = DETECTOR_SIFT);
+    /** Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file (YAML, JSON or XML, as
+        beem_learn_prior and save() write it; other nodes, such as P_om's, are ignored). */
     static Ptr<RatioPrior> load(const String& filename);
     void save(const String& filename) const;
     void write(FileStorage& fs) const;
@@ -76,8 +93,9 @@ public:
     InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                   bool adaptScale) const;
 
-    /** The image files (of Debian's opencv-doc) that the default priors were learned from. */
-    static std::vector<String> defaultTrainingImages();
+    /** The image files (of Debian's opencv-doc) that the default priors of @p detector were learned
+        from. */
+    static std::vector<String> defaultTrainingImages(int detector = DETECTOR_SIFT);
 
     /** P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold and
         both densities conditioned on that. */
@@ -109,8 +127,11 @@ sample placed at the support limit, so P_om reaches 1 only at the limit or beyon
 class CV_EXPORTS OutlierSupportDistribution {
 public:
     explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
-    static Ptr<OutlierSupportDistribution> createDefault();
-    /** Reads `outlier_support_fractions` from a FileStorage file. */
+    /** The samples shipped with the module for @p detector (a PriorDetector), learned on unrelated
+        training pairs with that detector's keypoints; one shared instance per detector. */
+    static Ptr<OutlierSupportDistribution> createDefault(int detector = DETECTOR_SIFT);
+    /** Reads `outlier_support_fractions` from a FileStorage file (other nodes are ignored, so one
+        file may hold a whole prior). */
     static Ptr<OutlierSupportDistribution> load(const String& filename);
     void save(const String& filename) const;
     void write(FileStorage& fs) const;
