@@ -240,6 +240,9 @@ double trueInlierRate(const LabelledWarp& w, double threshold) {
     return in + out ? (double)in / (in + out) : 0;
 }
 
+// The stretch range of --stretch, given to the priors that --evaluate fits with ("lib-em").
+double evaluatedStretch[2] = {0.7, 2.5};
+
 beem::RatioPrior priorFrom(const std::vector<LabelledWarp>& warps, int leaveOut, RNG& rng,
                            int degraded = -1) {
     std::vector<float> in, out;
@@ -251,7 +254,9 @@ beem::RatioPrior priorFrom(const std::vector<LabelledWarp>& warps, int leaveOut,
             else if (w.labels[i] == 0)
                 out.push_back(w.ratios[i]);
     }
-    return beem::RatioPrior(subsample(in, 3000, rng), subsample(out, 6000, rng));
+    beem::RatioPrior prior(subsample(in, 3000, rng), subsample(out, 6000, rng));
+    prior.setInlierStretchRange(evaluatedStretch[0], evaluatedStretch[1]);  // what "lib-em" fits with
+    return prior;
 }
 
 void evaluate(const std::vector<LabelledWarp>& warps, int images,
@@ -458,7 +463,8 @@ std::vector<std::string> splitList(const std::string& list) {
 }
 
 // Lines "image1 image2 geometry": geometry a FileStorage file with a node F (3x3, x2^T F x1 = 0) or
-// H (3x3, x2 ~ H x1, a plane), or "-" for two unrelated images; paths relative to the list's folder;
+// H (3x3, x2 ~ H x1, a plane; without either node its first matrix is taken as H), or "-" for two
+// unrelated images; paths relative to the list's folder;
 // '#' starts a comment.
 std::vector<UserCase> readPairList(const std::string& list, int detector, double threshold) {
     std::ifstream in(list);
@@ -488,6 +494,10 @@ std::vector<UserCase> readPairList(const std::string& list, int detector, double
             Mat F, H;
             fs["F"] >> F;
             fs["H"] >> H;
+            // Neither node: the file's first matrix is a homography, as opencv-doc's H1to3p.xml.
+            if (F.empty() && H.empty()) fs.getFirstTopLevelNode() >> H;
+            if ((!F.empty() && F.size() != Size(3, 3)) || (F.empty() && !H.empty() && H.size() != Size(3, 3)))
+                CV_Error_(Error::StsParseError, ("%s: F or H must be 3x3", resolve(g).c_str()));
             if (!F.empty()) {
                 F.convertTo(F, CV_64F);
                 u.labels = labelsByF(c, Matx33d(F), threshold);
@@ -537,6 +547,9 @@ int main(int argc, char** argv) {
         "{pairs | | a list of your image pairs with known geometry (lines 'image1 image2 geometry.yml|-')}"
         "{plot | | write <plot>_ratios.png and <plot>_pom.png (the paper's Figures 3 and 8) of the prior}"
         "{plot-prior | | plot this prior file (or 'shipped': the library's prior of --detector) and stop}"
+        "{stretch | 0.7,2.5 | the inlier density's stretch range of the prior "
+        "(RatioPrior::setInlierStretchRange; "
+        "lo,hi, or one value): what the alpha fit searches}"
         "{seed | 1 | random seed}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Learns the ratio densities and P_om samples of BEEM's priors from real images.");
@@ -558,6 +571,15 @@ int main(int argc, char** argv) {
     const double ratioThreshold = BEEMParams().ratioThreshold,
                  supportLimit = BEEMParams().outlierSupportLimit;
     RNG rng((uint64)parser.get<int>("seed"));
+    const std::vector<std::string> stretchText = splitList(parser.get<std::string>("stretch"));
+    if (stretchText.empty() || stretchText.size() > 2) {
+        std::fprintf(stderr, "--stretch=%s: lo,hi or one value\n",
+                     parser.get<std::string>("stretch").c_str());
+        return 2;
+    }
+    const double stretchLo = std::stod(stretchText[0]), stretchHi = std::stod(stretchText.back());
+    evaluatedStretch[0] = stretchLo;
+    evaluatedStretch[1] = stretchHi;
 
     if (parser.has("plot-prior")) {
         const std::string file = parser.get<std::string>("plot-prior");
@@ -601,25 +623,32 @@ int main(int argc, char** argv) {
                          in.size(), out.size());
             return 1;
         }
-        // P_om from the wrong matches: of the unrelated pairs, or else the outliers of the labelled ones.
-        const bool anyUnrelated =
-            std::any_of(cases.begin(), cases.end(), [](const UserCase& u) { return u.unrelated; });
-        for (const UserCase& u : cases) {
-            if (anyUnrelated && !u.unrelated) continue;
-            beem::TwoViewCase wrong;
-            for (size_t i = 0; i < u.labels.size(); i++)
-                if (u.labels[i] == 0 && u.c.ratios[i] <= ratioThreshold) {
-                    wrong.keypoints1.push_back(u.c.keypoints1[i]);
-                    wrong.keypoints2.push_back(u.c.keypoints2[i]);
-                    wrong.ratios.push_back(u.c.ratios[i]);
-                }
-            collectOutlierSupport(wrong, threshold, offset, 2000, rng, pom);
+        // P_om from the wrong matches (all of them, as for the shipped priors): of the unrelated pairs,
+        // then, if they gave none, the outliers of the labelled pairs; failing both, the shipped
+        // distribution of the detector.
+        for (int pass = 0; pass < 2 && pom.empty(); pass++) {
+            for (const UserCase& u : cases) {
+                if (u.unrelated != (pass == 0)) continue;
+                beem::TwoViewCase wrong;
+                for (size_t i = 0; i < u.labels.size(); i++)
+                    if (u.labels[i] == 0) {
+                        wrong.keypoints1.push_back(u.c.keypoints1[i]);
+                        wrong.keypoints2.push_back(u.c.keypoints2[i]);
+                        wrong.ratios.push_back(u.c.ratios[i]);
+                    }
+                collectOutlierSupport(wrong, threshold, offset, 2000, rng, pom);
+            }
+            if (!pom.empty())
+                std::printf("P_om from the %s: %zu outlier models\n",
+                            pass == 0 ? "unrelated pairs" : "outliers of the labelled pairs", pom.size());
         }
-        std::printf(
-            "P_om from the %s: %zu outlier models\n",
-            anyUnrelated ? "unrelated pairs" : "outliers of the labelled pairs (no unrelated pair given)",
-            pom.size());
-        const beem::RatioPrior prior(subsample(in, 3000, rng), subsample(out, 6000, rng));
+        if (pom.empty()) {
+            pom = beem::OutlierSupportDistribution::createDefault(detector)->samples();
+            std::printf("no pair has 20 wrong matches for P_om: the shipped %s distribution is kept\n",
+                        detectorName.c_str());
+        }
+        beem::RatioPrior prior(subsample(in, 3000, rng), subsample(out, 6000, rng));
+        prior.setInlierStretchRange(stretchLo, stretchHi);
         const beem::OutlierSupportDistribution support(subsample(pom, 6000, rng));
         // alpha-hat of each labelled pair with a prior learned without it.
         double sum = 0;
@@ -636,7 +665,8 @@ int main(int argc, char** argv) {
                         out2.push_back(cases[j].c.ratios[i]);
             }
             if (in2.size() < 10 || out2.size() < 10) continue;
-            const beem::RatioPrior without(subsample(in2, 3000, rng), subsample(out2, 6000, rng));
+            beem::RatioPrior without(subsample(in2, 3000, rng), subsample(out2, 6000, rng));
+            without.setInlierStretchRange(stretchLo, stretchHi);
             const double truth = inlierRateOf(cases[k], ratioThreshold);
             const double estimate =
                 without.fitInlierRateEM(cases[k].c.ratios, ratioThreshold, 20, true).alpha;
@@ -760,6 +790,7 @@ int main(int argc, char** argv) {
     pomSample = subsample(pomSample, 6000, rng);
 
     beem::RatioPrior prior(in, out);
+    prior.setInlierStretchRange(stretchLo, stretchHi);
     beem::OutlierSupportDistribution support(pomSample);
     {
         FileStorage fs(parser.get<std::string>("out"), FileStorage::WRITE);
@@ -772,7 +803,8 @@ int main(int argc, char** argv) {
         f << "// Generated by samples/beem_learn_prior "
           << (detector != beem::DETECTOR_SIFT ? "--detector=" + detectorName + " " : std::string())
           << "--warps=" << parser.get<int>("warps") << " --seed=" << parser.get<int>("seed")
-          << " --threshold=" << threshold << (realInSamples ? " --real-in-samples=true" : "")
+          << " --threshold=" << threshold << " --stretch=" << format("%g,%g", stretchLo, stretchHi)
+          << (realInSamples ? " --real-in-samples=true" : "")
           << " --inc=<this file>\n"
              "// from the training images of Debian's opencv-doc (doc/priors.md), none of which a test "
              "reads:\n"
@@ -796,6 +828,7 @@ int main(int argc, char** argv) {
         writeArray(f, "kDefaultInlierRatios", prior.inlierSamples());
         writeArray(f, "kDefaultOutlierRatios", prior.outlierSamples());
         writeArray(f, "kDefaultOutlierSupportFractions", support.samples());
+        f << format("const double kDefaultInlierStretchRange[] = {%g, %g};\n", stretchLo, stretchHi);
     }
     std::printf("wrote %s: %zu inlier, %zu outlier ratios, %zu outlier-model supports\n",
                 parser.get<std::string>("out").c_str(), in.size(), out.size(), pomSample.size());

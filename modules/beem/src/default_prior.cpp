@@ -25,6 +25,13 @@ std::vector<float> toVector(const float (&a)[N]) {
     return std::vector<float>(a, a + N);
 }
 
+Ptr<RatioPrior> makePrior(const std::vector<float>& in, const std::vector<float>& out,
+                          const double (&stretch)[2]) {
+    Ptr<RatioPrior> p = makePtr<RatioPrior>(in, out);
+    p->setInlierStretchRange(stretch[0], stretch[1]);
+    return p;
+}
+
 template <size_t N>
 std::vector<String> toStrings(const char* const (&a)[N]) {
     return std::vector<String>(a, a + N);
@@ -57,9 +64,12 @@ Ptr<RatioPrior> RatioPrior::createDefault(int detector) {
     checkDetector(detector, "RatioPrior::createDefault");
     // Built once per detector: the KDE tables are shared by every call of the estimator.
     static const Ptr<RatioPrior> priors[] = {
-        makePtr<RatioPrior>(toVector(sift::kDefaultInlierRatios), toVector(sift::kDefaultOutlierRatios)),
-        makePtr<RatioPrior>(toVector(orb::kDefaultInlierRatios), toVector(orb::kDefaultOutlierRatios)),
-        makePtr<RatioPrior>(toVector(akaze::kDefaultInlierRatios), toVector(akaze::kDefaultOutlierRatios))};
+        makePrior(toVector(sift::kDefaultInlierRatios), toVector(sift::kDefaultOutlierRatios),
+                  sift::kDefaultInlierStretchRange),
+        makePrior(toVector(orb::kDefaultInlierRatios), toVector(orb::kDefaultOutlierRatios),
+                  orb::kDefaultInlierStretchRange),
+        makePrior(toVector(akaze::kDefaultInlierRatios), toVector(akaze::kDefaultOutlierRatios),
+                  akaze::kDefaultInlierStretchRange)};
     return priors[detector];
 }
 

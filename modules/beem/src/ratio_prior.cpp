@@ -127,13 +127,32 @@ RatioPrior::RatioPrior(const std::vector<float>& inlierRatios, const std::vector
 Ptr<RatioPrior> RatioPrior::load(const String& filename) {
     FileStorage fs(filename, FileStorage::READ);
     if (!fs.isOpened()) CV_Error_(Error::StsError, ("RatioPrior: cannot open '%s'", filename.c_str()));
-    return makePtr<RatioPrior>(readSample(fs["inlier_ratios"], "inlier_ratios"),
-                               readSample(fs["outlier_ratios"], "outlier_ratios"));
+    Ptr<RatioPrior> prior = makePtr<RatioPrior>(readSample(fs["inlier_ratios"], "inlier_ratios"),
+                                                readSample(fs["outlier_ratios"], "outlier_ratios"));
+    const FileNode range = fs["inlier_stretch_range"];
+    if (!range.empty()) {
+        std::vector<double> r;
+        range >> r;
+        if (r.size() != 2)
+            CV_Error_(Error::StsParseError,
+                      ("RatioPrior: inlier_stretch_range of '%s' must be two numbers", filename.c_str()));
+        prior->setInlierStretchRange(r[0], r[1]);
+    }
+    return prior;
 }
 
 void RatioPrior::write(FileStorage& fs) const {
     fs << "inlier_ratios" << inliers_;
     fs << "outlier_ratios" << outliers_;
+    fs << "inlier_stretch_range" << std::vector<double>{stretchLo_, stretchHi_};
+}
+
+void RatioPrior::setInlierStretchRange(double lo, double hi) {
+    if (!(lo > 0 && lo <= hi && std::isfinite(hi)))
+        CV_Error_(Error::StsOutOfRange,
+                  ("RatioPrior: inlier stretch range [%g, %g] must have 0 < lo <= hi < inf", lo, hi));
+    stretchLo_ = lo;
+    stretchHi_ = hi;
 }
 
 void RatioPrior::save(const String& filename) const {
@@ -282,14 +301,14 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     const double outMass = std::max(1e-12, outlierCdf(ratioThreshold));
     std::vector<double> fo(m), fi(m);
     for (size_t b = 0; b < m; b++) fo[b] = outlierDensity(center[b]) / outMass;
-    // The stretches tried: 41 even in log over [0.7, 2.5], chosen on the training warps of the
-    // default prior (doc/priors.md).
-    const double minScale = 0.7, maxScale = 2.5;
-    const int steps = adaptScale ? 41 : 1;
+    // The stretches tried: 41 even in log over the prior's range ([0.7, 2.5] for SIFT, chosen on the
+    // training warps of the default prior; doc/priors.md).
+    const double minScale = adaptScale ? stretchLo_ : 1.0, maxScale = adaptScale ? stretchHi_ : 1.0;
+    const int steps = maxScale > minScale ? 41 : 1;
     const auto scaleAt = [&](int k) {
         return steps > 1 ? std::exp(std::log(minScale) +
                                     k * (std::log(maxScale) - std::log(minScale)) / (steps - 1))
-                         : 1.0;
+                         : minScale;
     };
     // The likelihood's maximum over alpha at one stretch. It is concave in alpha: its maximum is
     // where the derivative changes sign, found by Newton steps kept inside a shrinking bracket

@@ -86,7 +86,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
     CV_PROP_RW bool adaptPrior;
     /** Fit alpha by maximum likelihood of the two-component mixture of ratios (the outlier density
-        fixed, the inlier density stretched over [0.7, 2.5] with adaptPrior;
+        fixed, the inlier density stretched over the prior's inlierStretchRange() with adaptPrior;
         beem::RatioPrior::fitInlierRateEM) instead of the paper's least squares on cdfPoints CDF
         equations (beem::RatioPrior::fitInlierRate). Chosen on the prior's training warps, each
         image left out of the prior it is fitted with (doc/priors.md): mean |alpha-hat - alpha|

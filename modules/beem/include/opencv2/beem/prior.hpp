@@ -54,7 +54,15 @@ public:
         beem_learn_prior and save() write it; other nodes, such as P_om's, are ignored). */
     static Ptr<RatioPrior> load(const String& filename);
     void save(const String& filename) const;
+    /** Writes `inlier_ratios`, `outlier_ratios` and `inlier_stretch_range` (which load() reads
+        when present). */
     void write(FileStorage& fs) const;
+
+    /** The range [lo, hi] of the inlier density's stretch that fitInlierRateEM searches, 0 < lo <= hi
+        (lo = hi: that stretch alone). Default [0.7, 2.5], chosen for SIFT on the training warps; each
+        shipped prior has the range chosen for its detector on the training data (doc/priors.md). */
+    void setInlierStretchRange(double lo, double hi);
+    Vec2d inlierStretchRange() const { return Vec2d(stretchLo_, stretchHi_); }
 
     const std::vector<float>& inlierSamples() const { return inliers_; }
     const std::vector<float>& outlierSamples() const { return outliers_; }
@@ -84,7 +92,8 @@ public:
         conditioned on r <= r_thresh.
 
     The outlier density is fixed; with @p adaptScale the inlier density's stretch s is free over
-    [0.7, 2.5] (41 steps even in log, searched coarse to fine), else s = 1. At each s, alpha
+    inlierStretchRange() (41 steps even in log, searched coarse to fine; one step when the range is
+    one value), else s = 1. At each s, alpha
     maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the ratios
     binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the
     N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so that both fits report the
@@ -115,6 +124,7 @@ private:
     // For the cells of a grid over [0, 2), the number of samples below each cell: the empirical
     // CDFs in O(1), exactly (the scale fit evaluates them about 1300 times per call).
     std::vector<int> inlierCells_, outlierCells_;
+    double stretchLo_ = 0.7, stretchHi_ = 2.5;
 };
 
 /** @brief P_om: the distribution of the support of outlier models (Section V).
