@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "test_precomp.hpp"
 
@@ -72,10 +73,11 @@ void expectValidBeemResult(const TwoViewCase& usable, const MethodRun& beem) {
     expectValidBeemModel(usable, beem.F, beem.mask, kAccuracyThreshold, 0.8);
 }
 
-std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed) {
+std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed,
+                                     int priorDetector) {
     std::vector<MethodRun> runs;
     for (int m = 0; m < METHOD_COUNT; m++) {
-        runs.push_back(runMethod(usable, m, kAccuracyThreshold, kAccuracyMaxIters, seed));
+        runs.push_back(runMethod(usable, m, kAccuracyThreshold, kAccuracyMaxIters, seed, 0.8, priorDetector));
         accuracyTable().add(sceneSet, m, scoreRun(usable, runs.back()), runs.back().milliseconds);
     }
     expectValidBeemResult(usable, runs[METHOD_BEEM]);
@@ -83,8 +85,8 @@ std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewC
 }
 
 std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed,
-                                     double trueInlierRate) {
-    std::vector<MethodRun> runs = runAllMethods(sceneSet, usable, seed);
+                                     double trueInlierRate, int priorDetector) {
+    std::vector<MethodRun> runs = runAllMethods(sceneSet, usable, seed, priorDetector);
     accuracyTable().addInlierRateError(sceneSet,
                                        std::abs(runs[METHOD_BEEM].estimatedInlierRate - trueInlierRate));
     return runs;
@@ -164,7 +166,7 @@ double inlierRateOf(const TwoViewCase& c, const std::vector<uchar>& ambiguous, d
     return in + out ? (double)in / (in + out) : 0;
 }
 
-std::vector<LabelledRealCase> makeLabelledTestCases(bool degraded) {
+std::vector<LabelledRealCase> makeLabelledTestCases(bool degraded, int detector) {
     std::vector<LabelledRealCase> out;
     RNG rng(degraded ? 1401 : 0);
     const int copies = degraded ? 2 : 1;
@@ -181,33 +183,33 @@ std::vector<LabelledRealCase> makeLabelledTestCases(bool degraded) {
     for (int k = 0; k < copies; k++) {
         std::vector<uchar> ambiguous;
         const Degradation d = degraded ? drawDegradation(rng) : Degradation();
-        add("aloe", "aloe", d, makeAloeCase(sampleDataDir(), 0.5, d, &ambiguous), ambiguous);
+        add("aloe", "aloe", d, makeAloeCase(sampleDataDir(), 0.5, d, &ambiguous, detector), ambiguous);
     }
     const ChessboardRig& rig = chessboardRig();
     for (size_t p = 0; p < rig.pairs.size(); p++)
         for (int k = 0; k < copies; k++) {
             std::vector<uchar> ambiguous;
             const Degradation d = degraded ? drawDegradation(rng) : Degradation();
-            const TwoViewCase c = makeChessboardCase(rig, p, 1.5, d, &ambiguous);
+            const TwoViewCase c = makeChessboardCase(rig, p, 1.5, d, &ambiguous, detector);
             add("chessboard", c.image1, d, c, ambiguous);
         }
     for (int k = 0; k < copies; k++) {
         std::vector<uchar> ambiguous;
         const Degradation d = degraded ? drawDegradation(rng) : Degradation();
-        add("graf", "graf", d, makeGrafCase(sampleDataDir(), d, &ambiguous), ambiguous);
+        add("graf", "graf", d, makeGrafCase(sampleDataDir(), d, &ambiguous, detector), ambiguous);
     }
     return out;
 }
 
 }  // namespace
 
-const std::vector<LabelledRealCase>& labelledTestCases(bool degraded) {
-    if (degraded) {
-        static const std::vector<LabelledRealCase> copies = makeLabelledTestCases(true);
-        return copies;
-    }
-    static const std::vector<LabelledRealCase> clean = makeLabelledTestCases(false);
-    return clean;
+const std::vector<LabelledRealCase>& labelledTestCases(bool degraded, int detector) {
+    // Per detector and kind, made on first use; the tests run on one thread.
+    static std::map<std::pair<bool, int>, std::vector<LabelledRealCase>> made;
+    const std::pair<bool, int> key(degraded, detector);
+    auto it = made.find(key);
+    if (it == made.end()) it = made.emplace(key, makeLabelledTestCases(degraded, detector)).first;
+    return it->second;
 }
 
 TwoViewCase syntheticScene(int kind, double inlierRate, double degenerateShare, int n, uint64 seed) {

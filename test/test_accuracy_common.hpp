@@ -22,11 +22,13 @@ EvaluationTable& accuracyTable();
 
 /** Runs every method on @p usable (a usableSubset) with seed @p seed, adds each score to
     accuracyTable() under @p sceneSet and checks BEEM's result with expectValidBeemResult.
+    BEEM uses the shipped prior of @p priorDetector (BEEMParams::detector).
     @return the runs, indexed by EvaluatedMethod. */
-std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed);
+std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed,
+                                     int priorDetector = DETECTOR_SIFT);
 /** runAllMethods, and |alpha-hat - @p trueInlierRate| of BEEM's run added to the table. */
 std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewCase& usable, int seed,
-                                     double trueInlierRate);
+                                     double trueInlierRate, int priorDetector = DETECTOR_SIFT);
 
 /** A result of findFundamentalMatBEEM on @p c: without a model the mask is empty of inliers; with
     one, F is 3x3 CV_64F of rank 2 and its mask holds exactly the usable correspondences (ratio <=
@@ -74,9 +76,10 @@ struct LabelledRealCase {
 };
 
 /** The labelled test pairs the default prior never saw: aloe, the chessboard rig's pairs, graf1 /
-    graf3; with @p degraded, two copies of each with image 2 degraded (drawDegradation, seed 1401).
-    Made on first use. */
-const std::vector<LabelledRealCase>& labelledTestCases(bool degraded);
+    graf3; with @p degraded, two copies of each with image 2 degraded (drawDegradation, seed 1401:
+    the same copies for every detector). Matched with the features of @p detector (a
+    beem::PriorDetector, matchImages). Made on first use. */
+const std::vector<LabelledRealCase>& labelledTestCases(bool degraded, int detector = DETECTOR_SIFT);
 
 }  // namespace opencv_test
 
