@@ -252,6 +252,8 @@ std::vector<Row> badInputTable() {
     for (int v : {-1, 1001, INT_MAX})
         add(format("param/refineIterations=%d", v), withParam(&BEEMParams::refineIterations, v), THROWS,
             "refineIterations");
+    for (int v : {-1, 3, INT_MAX, INT_MIN})
+        add(format("param/detector=%d", v), withParam(&BEEMParams::detector, v), THROWS, "detector");
     // The extreme valid values: they run.
     add("param-valid/maxIterations=1", withParam(&BEEMParams::maxIterations, 1), EMPTY_OR_MODEL);
     add("param-valid/randomSeed=INT_MIN", withParam(&BEEMParams::randomSeed, INT_MIN), MODEL);
@@ -260,6 +262,7 @@ std::vector<Row> badInputTable() {
     add("param-valid/cdfPoints=10000", withParam(&BEEMParams::cdfPoints, 10000), MODEL);
     add("param-valid/refineIterations=0", withParam(&BEEMParams::refineIterations, 0), MODEL);
     add("param-valid/minPriorInlierRate=0", withParam(&BEEMParams::minPriorInlierRate, 0.0), MODEL);
+    add("param-valid/detector=AKAZE", withParam(&BEEMParams::detector, (int)DETECTOR_AKAZE), MODEL);
     return t;
 }
 
