@@ -88,7 +88,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** Fit alpha by maximum likelihood of the two-component mixture of ratios (the outlier density
         fixed, the inlier density stretched over the prior's inlierStretchRange() with adaptPrior;
         beem::RatioPrior::fitInlierRateEM) instead of the paper's least squares on cdfPoints CDF
-        equations (beem::RatioPrior::fitInlierRate). Chosen on the prior's training warps, each
+        equations (beem::RatioPrior::fitInlierRate). Chosen on the SIFT prior's training warps, each
         image left out of the prior it is fitted with (doc/priors.md): mean |alpha-hat - alpha|
         0.035 against 0.040 on sharp warps, 0.060 against 0.062 degraded, 0.23 against 0.36 tilted
         by 37-63 degrees, 0.11 against 0.15 tilted and degraded. Default true. */

@@ -13,8 +13,8 @@ namespace beem {
 /** @brief The detectors (and descriptors) whose priors the module ships, learned with the module's
 own matchers from the training images of doc/priors.md. The prior of a detector describes its ratios
 and the chance supports of its keypoints: Hamming ratios of binary descriptors are distributed
-otherwise than SIFT's L2 ratios. createFeatures() makes each detector with the settings it was learned
-with. */
+otherwise than SIFT's L2 ratios. createPriorFeatures() (opencv2/beem/matching.hpp) makes each detector
+with the settings it was learned with. */
 enum PriorDetector {
     DETECTOR_SIFT = 0,  //!< cv::SIFT::create(), matched by matchDescriptors (FLANN kd-trees, L2)
     DETECTOR_ORB = 1,   //!< cv::ORB::create(5000), matched by ratioMatch (LSH, Hamming)
