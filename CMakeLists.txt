@@ -88,6 +88,26 @@ if(BEEM_TESTS_ENABLED)
   set_tests_properties(opencv_test_beem opencv_perf_beem_validation PROPERTIES TIMEOUT 900)
 endif()
 
+# Each sample of modules/beem/samples once on aloe (exit 0 and its pictures written, PNGs of a
+# non-zero size), and on a missing or unreadable image and a bad option (a non-zero exit, an error
+# and the usage): cmake/BeemSampleTest.cmake.
+if(BEEM_TESTS_ENABLED AND BEEM_BUILD_SAMPLES)
+  set(_beem_vs_usac_pictures)
+  foreach(m BEEM USAC_DEFAULT USAC_PARALLEL USAC_FM_8PTS USAC_FAST USAC_ACCURATE USAC_PROSAC USAC_MAGSAC)
+    list(APPEND _beem_vs_usac_pictures beem_vs_usac_${m}.png)
+  endforeach()
+  set(_beem_two_view_pictures beem_two_view.png)
+  set(_beem_two_view_out beem_two_view.png)
+  set(_beem_vs_usac_out beem_vs_usac)
+  foreach(_name beem_two_view beem_vs_usac)
+    add_test(NAME beem_sample_${_name}
+             COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${_name}>
+                     -DWORK_DIR=${CMAKE_BINARY_DIR}/sample-test/${_name} -DOUT=${_${_name}_out}
+                     "-DPICTURES=${_${_name}_pictures}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/BeemSampleTest.cmake)
+    set_tests_properties(beem_sample_${_name} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+
 include(cmake/BeemInstall.cmake)
 if(BEEM_BUILD_FUZZERS)
   add_subdirectory(fuzz)

@@ -18,6 +18,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 target_compile_options(${the_module} PRIVATE ${BEEM_FP_FLAGS})
 
+# The sample apps in samples/ (OpenCV's example_beem_<name> targets, with BUILD_EXAMPLES): they use
+# the module and OpenCV only, and calib3d for USAC.
+ocv_add_samples(opencv_calib3d opencv_imgproc)
+
 set(beem_eval_kit_modules opencv_calib3d opencv_imgcodecs)
 ocv_check_dependencies(${beem_eval_kit_modules})
 if(OCV_DEPENDENCIES_FOUND AND (BUILD_TESTS OR BUILD_PERF_TESTS))
