@@ -480,6 +480,26 @@ TEST(BEEM_API, bad_input_throws_naming_the_argument) {
     }
 }
 
+TEST(BEEM_API, default_params_hold_the_shipped_priors) {
+    // Not empty Ptrs (a binding's getter would hand out a null object), and an empty Ptr set by the
+    // caller still means the same priors.
+    const BEEMParams p;
+    ASSERT_FALSE(p.ratioPrior.empty());
+    ASSERT_FALSE(p.outlierSupport.empty());
+    EXPECT_EQ(beem::RatioPrior::createDefault().get(), p.ratioPrior.get());
+    EXPECT_EQ(beem::OutlierSupportDistribution::createDefault().get(), p.outlierSupport.get());
+    const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.5, 0, 300, 3);
+    BEEMParams emptyPriors;
+    emptyPriors.ratioPrior.reset();
+    emptyPriors.outlierSupport.reset();
+    Mat m1, m2;
+    const Mat F1 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m1, p);
+    const Mat F2 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m2, emptyPriors);
+    ASSERT_FALSE(F1.empty());
+    EXPECT_EQ(0, cvtest::norm(F1, F2, NORM_INF));
+    EXPECT_EQ(0, cvtest::norm(m1, m2, NORM_INF));
+}
+
 TEST(BEEM_API, too_few_usable_correspondences_give_an_empty_Mat) {
     std::vector<KeyPoint> k1(5, KeyPoint(Point2f(10, 10), 4.f, 0.f)), k2 = k1;
     std::vector<double> r(5, 0.95);  // all above the ratio threshold

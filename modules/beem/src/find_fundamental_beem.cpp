@@ -26,7 +26,9 @@ BEEMParams::BEEMParams()
       screenLocalHypotheses(true),
       exploitSetsOnce(true),
       sweepIfDegenerate(true),
-      exploitationRestartGain(0.01) {}
+      exploitationRestartGain(0.01),
+      ratioPrior(beem::RatioPrior::createDefault()),
+      outlierSupport(beem::OutlierSupportDistribution::createDefault()) {}
 
 BEEMReport::BEEMReport()
     : sampleKind(SAMPLE_2SIFT),

@@ -136,10 +136,13 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         every gain restarts the count, as in the paper. Default 0.01. */
     CV_PROP_RW double exploitationRestartGain;
 
-    /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
-    Ptr<beem::RatioPrior> ratioPrior;
-    /** P_om; empty means the shipped default (beem::OutlierSupportDistribution::createDefault()). */
-    Ptr<beem::OutlierSupportDistribution> outlierSupport;
+    /** Ratio densities. Default: the shipped ones, beem::RatioPrior::createDefault() (an empty Ptr
+        means the same). Your own: beem::RatioPrior::load() of a file of samples/beem_learn_prior, or
+        the constructor; in Python `params.ratioPrior = cv.beem.RatioPrior.load(filename)`. */
+    CV_PROP_RW Ptr<beem::RatioPrior> ratioPrior;
+    /** P_om. Default: the shipped one, beem::OutlierSupportDistribution::createDefault() (an empty
+        Ptr means the same); your own by beem::OutlierSupportDistribution::load(), as ratioPrior. */
+    CV_PROP_RW Ptr<beem::OutlierSupportDistribution> outlierSupport;
 };
 
 /** @brief What findFundamentalMatBEEM did. */
@@ -228,11 +231,12 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         OutputArray mask = noArray(),
                                         const BEEMParams& params = BEEMParams());
 
-/** @overload Also fills @p report. */
-CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
-                                        const std::vector<KeyPoint>& keypoints2, InputArray ratios,
-                                        OutputArray mask, const BEEMParams& params,
-                                        CV_OUT BEEMReport& report);
+/** @overload Also fills @p report. In Python this overload is findFundamentalMatBEEMWithReport, so
+that `params` can be passed by keyword there and here alike. */
+CV_EXPORTS_AS(findFundamentalMatBEEMWithReport)
+Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                           InputArray ratios, OutputArray mask, const BEEMParams& params,
+                           CV_OUT BEEMReport& report);
 
 /** @overload The shape of cv::findFundamentalMat(points1, points2, method, ransacReprojThreshold,
 confidence, maxIters, mask): the other parameters keep their defaults. */
@@ -275,10 +279,11 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, 
                                         OutputArray mask = noArray(),
                                         const BEEMParams& params = BEEMParams());
 
-/** @overload Also fills @p report (BEEMReport::sampleKind = SAMPLE_POINTS). */
-CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
-                                        OutputArray mask, const BEEMParams& params,
-                                        CV_OUT BEEMReport& report);
+/** @overload Also fills @p report (BEEMReport::sampleKind = SAMPLE_POINTS). In Python:
+findFundamentalMatBEEMWithReport. */
+CV_EXPORTS_AS(findFundamentalMatBEEMWithReport)
+Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios, OutputArray mask,
+                           const BEEMParams& params, CV_OUT BEEMReport& report);
 
 /** @overload For cv::Mat (and cv::Mat_) points, which also convert to std::vector<KeyPoint> (through
 Mat's conversion operator) and would make the call ambiguous; forwards to the InputArray overload. */

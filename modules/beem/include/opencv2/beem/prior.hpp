@@ -25,22 +25,22 @@ ratios by least squares on the empirical CDFs, and turns ratios into inlier prob
 Bayes' rule (eq. 2). The samples are swappable: learn them from your own labelled image pairs
 (samples/beem_learn_prior) and load them with load().
 */
-class CV_EXPORTS RatioPrior {
+class CV_EXPORTS_W RatioPrior {
 public:
     /** @param inlierRatios S_in, ratios of known inliers in [0, 1] (at least 10)
         @param outlierRatios S_out, ratios of known outliers in [0, 1] (at least 10) */
-    RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
+    CV_WRAP RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
 
     /** The samples shipped with the module, learned from the real image pairs of opencv-doc
         (one shared instance). */
-    static Ptr<RatioPrior> createDefault();
+    CV_WRAP static Ptr<RatioPrior> createDefault();
     /** Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file. */
-    static Ptr<RatioPrior> load(const String& filename);
-    void save(const String& filename) const;
+    CV_WRAP static Ptr<RatioPrior> load(const String& filename);
+    CV_WRAP void save(const String& filename) const;
     void write(FileStorage& fs) const;
 
-    const std::vector<float>& inlierSamples() const { return inliers_; }
-    const std::vector<float>& outlierSamples() const { return outliers_; }
+    CV_WRAP const std::vector<float>& inlierSamples() const { return inliers_; }
+    CV_WRAP const std::vector<float>& outlierSamples() const { return outliers_; }
 
     /** f_in(r / scale) / scale: the KDE of S_in, stretched by @p scale. */
     double inlierDensity(double r, double scale = 1) const;
@@ -106,15 +106,15 @@ wrong matches, beyond the two sampled correspondences themselves (they support t
 construction), recorded on unrelated image pairs. cdf() is the empirical CDF with one more
 sample placed at the support limit, so P_om reaches 1 only at the limit or beyond.
 */
-class CV_EXPORTS OutlierSupportDistribution {
+class CV_EXPORTS_W OutlierSupportDistribution {
 public:
-    explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
-    static Ptr<OutlierSupportDistribution> createDefault();
+    CV_WRAP explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
+    CV_WRAP static Ptr<OutlierSupportDistribution> createDefault();
     /** Reads `outlier_support_fractions` from a FileStorage file. */
-    static Ptr<OutlierSupportDistribution> load(const String& filename);
-    void save(const String& filename) const;
+    CV_WRAP static Ptr<OutlierSupportDistribution> load(const String& filename);
+    CV_WRAP void save(const String& filename) const;
     void write(FileStorage& fs) const;
-    const std::vector<float>& samples() const { return samples_; }
+    CV_WRAP const std::vector<float>& samples() const { return samples_; }
 
     /** P_om(fraction): probability that an outlier model has at most this fraction of chance
         supporters; 1 at and above @p supportLimit. The large-|C| form: see supportCdf(). */
