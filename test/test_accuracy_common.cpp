@@ -38,7 +38,7 @@ public:
 
 }  // namespace
 
-void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, double threshold,
+void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, double inlierThreshold,
                           double ratioThreshold) {
     ASSERT_EQ((int)c.ratios.size(), mask.rows);
     ASSERT_EQ(CV_8UC1, mask.type());
@@ -59,9 +59,9 @@ void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, d
         const bool masked = mask.at<uchar>(i) != 0;
         const bool usable = c.ratios[i] <= ratioThreshold;
         const double d = sampsonDistance(Fm, Point2d(c.keypoints1[i].pt), Point2d(c.keypoints2[i].pt));
-        if (masked && (!usable || d > threshold + 1e-9) && outside++ < 5)
+        if (masked && (!usable || d > inlierThreshold + 1e-9) && outside++ < 5)
             ADD_FAILURE() << "reported inlier " << i << " is " << d << " px from F, ratio " << c.ratios[i];
-        if (!masked && usable && d < threshold - 1e-9 && missed++ < 5)
+        if (!masked && usable && d < inlierThreshold - 1e-9 && missed++ < 5)
             ADD_FAILURE() << "usable correspondence " << i << " is " << d << " px from F, not in the mask";
     }
     EXPECT_EQ(0, outside) << "reported inliers beyond the threshold or above the ratio threshold";

@@ -30,9 +30,9 @@ std::vector<MethodRun> runAllMethods(const std::string& sceneSet, const TwoViewC
 
 /** A result of findFundamentalMatBEEM on @p c: without a model the mask is empty of inliers; with
     one, F is 3x3 CV_64F of rank 2 and its mask holds exactly the usable correspondences (ratio <=
-    @p ratioThreshold) whose centre is within @p threshold of F (Sampson distance), up to 1e-9 px
+    @p ratioThreshold) whose centre is within @p inlierThreshold of F (Sampson distance), up to 1e-9 px
     either way. */
-void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, double threshold,
+void expectValidBeemModel(const TwoViewCase& c, const Mat& F, const Mat& mask, double inlierThreshold,
                           double ratioThreshold = 0.8);
 
 /** expectValidBeemModel of BEEM's run in runAllMethods (threshold kAccuracyThreshold). */
