@@ -4,9 +4,10 @@
 # everything in place and downloads nothing.
 #
 # Installs: the compiler tool chain (and clang with its sanitizer and libFuzzer runtimes), CMake,
-# Ninja, OpenCV 4.6, Eigen 3; unpacks Debian's OpenCV source (for the ts test/perf harness, which
-# Debian does not package) and the real sample images of Debian's opencv-doc package into the beem
-# cache folder.
+# Ninja, OpenCV 4.6, Eigen 3, Python 3's headers and numpy (for the in-tree cv2 build); unpacks
+# Debian's OpenCV source (for the ts test/perf harness, which Debian does not package, and the
+# in-tree build) and the real sample images of Debian's opencv-doc package into the beem cache
+# folder.
 #
 #   BEEM_CACHE_DIR  where the OpenCV source and the data go (default: ~/.cache/beem)
 set -euo pipefail
@@ -16,7 +17,8 @@ src_dir=$cache_dir/opencv-source
 data_dir=$cache_dir/data
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev
           clang-format xz-utils
-          clang libclang-rt-14-dev)  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+          clang libclang-rt-14-dev   # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+          python3-dev python3-numpy) # scripts/build-in-opencv-tree.sh --python: OpenCV's cv2
 # The images of the tests (doc/priors.md, "test images")...
 data_files=(aloeL.jpg aloeR.jpg aloeGT.png graf1.png graf3.png H1to3p.xml box.png box_in_scene.png)
 for i in 01 02 03 04 05 06 07 08 09 11 12 13 14; do data_files+=("left$i.jpg" "right$i.jpg"); done
