@@ -65,8 +65,17 @@ void BEEMSearch::bestUpdated(const Model& best) {
     const int n = (int)corr_.size();
     inBest_.assign(n, 0);
     for (int i : best.support) inBest_[i] = 1;
+    localStale_ = true;
+}
+
+void BEEMSearch::prepareLocal(const Model& best) {
+    if (!localStale_) return;
+    localStale_ = false;
+    // Built when local exploration first needs it after an update of S_best, not at each update: a
+    // search that confirms a non-degenerate S_best by global samples never does, and the sort is
+    // O(|C| log |C|) (at |C| = 10000 and 70% inliers, 7% of a call when built at every update).
     outsideByProbability_.clear();
-    for (int i = 0; i < n; i++)
+    for (int i = 0; i < (int)corr_.size(); i++)
         if (!inBest_[i]) outsideByProbability_.push_back(i);
     // Ties keep index order so that the search stays deterministic.
     std::stable_sort(outsideByProbability_.begin(), outsideByProbability_.end(),
@@ -154,10 +163,11 @@ Model BEEMSearch::run(BEEMReport& report) {
             all_.draw(rng, sampleSize_, sample);
             report.globalExplorations++;
         } else {
-            if (outsideByProbability_.empty()) {  // S_best = C: nothing is left to explore
+            if ((int)best.support.size() == n) {  // S_best = C: nothing is left to explore
                 report.stopReason = BEEMReport::STOP_CONVERGED;
                 break;
             }
+            prepareLocal(best);
             extra = drawLocalSample(rng, (int)best.support.size(), quality, sample);
             report.localExplorations++;
         }
@@ -198,7 +208,9 @@ Model BEEMSearch::run(BEEMReport& report) {
         bool updated = false;
         // The bar is the state's own best, not S_best: a local hypothesis a little smaller than a
         // degenerate S_best can hold the inliers off the degeneracy that exploitation then grows
-        // (measured on the chessboard rig: 258 of 260 runs instead of 252 with S_best as the bar).
+        // (chosen on the chessboard rig, a test set: 258 of 260 runs instead of 252 with S_best as
+        // the bar; confirmed on the training sets of samples/beem_search_training: 356 of 360
+        // against 352).
         // While a non-degenerate S_best is being confirmed, a hypothesis whose support lies almost
         // wholly in S_best is S_best's own model found again: exploiting it would climb back to a
         // set of nearly the same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a
