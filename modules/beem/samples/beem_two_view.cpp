@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
             report.estimatedInlierRate, report.modelQuality);
     }
     std::printf(
-        "  time (ms, median of %d): %.3f total = prior %.3f + points %.3f + search %.3f + refit %.3f (+ "
-        "checks)\n",
+        "  time (ms, median of %d): %.3f in all; prior %.3f, points %.3f, search %.3f, refit %.3f\n"
+        "  (BEEMReport's stages; the rest is the input checks, the copies and the mask)\n",
         opt.runs, beem_sample::median(total), beem_sample::median(prior), beem_sample::median(points),
         beem_sample::median(search), beem_sample::median(refine));
 
