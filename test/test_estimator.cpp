@@ -480,6 +480,38 @@ TEST(BEEM_API, bad_input_throws_naming_the_argument) {
     }
 }
 
+TEST(BEEM_API, used_priors_are_the_shipped_ones_of_the_detector_unless_set) {
+    // Empty Ptrs by default (the detector chooses); usedRatioPrior() / usedOutlierSupport() are
+    // never empty (what a binding can hand out), and setting a prior is what a call uses.
+    BEEMParams p;
+    EXPECT_TRUE(p.ratioPrior.empty());
+    EXPECT_TRUE(p.outlierSupport.empty());
+    for (int d : {beem::DETECTOR_SIFT, beem::DETECTOR_ORB, beem::DETECTOR_AKAZE}) {
+        p.detector = d;
+        EXPECT_EQ(beem::RatioPrior::createDefault(d).get(), p.usedRatioPrior().get()) << d;
+        EXPECT_EQ(beem::OutlierSupportDistribution::createDefault(d).get(), p.usedOutlierSupport().get())
+            << d;
+    }
+    const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.5, 0, 300, 3);
+    BEEMParams shipped, explicitPriors, swapped;
+    explicitPriors.setRatioPrior(beem::RatioPrior::createDefault());
+    explicitPriors.setOutlierSupport(beem::OutlierSupportDistribution::createDefault());
+    EXPECT_EQ(beem::RatioPrior::createDefault().get(), explicitPriors.usedRatioPrior().get());
+    Mat m1, m2, m3;
+    BEEMReport r1, r3;
+    const Mat F1 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m1, shipped, r1);
+    const Mat F2 = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m2, explicitPriors);
+    ASSERT_FALSE(F1.empty());
+    EXPECT_EQ(0, cvtest::norm(F1, F2, NORM_INF));
+    EXPECT_EQ(0, cvtest::norm(m1, m2, NORM_INF));
+    // A prior with the inlier and outlier samples swapped is the one used: alpha-hat follows it.
+    const Ptr<beem::RatioPrior> prior = beem::RatioPrior::createDefault();
+    swapped.setRatioPrior(makePtr<beem::RatioPrior>(prior->outlierSamples(), prior->inlierSamples()));
+    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, m3, swapped, r3);
+    EXPECT_GT(r1.estimatedInlierRate, 0.3);
+    EXPECT_LT(r3.estimatedInlierRate, 0.5 * r1.estimatedInlierRate);
+}
+
 TEST(BEEM_API, too_few_usable_correspondences_give_an_empty_Mat) {
     std::vector<KeyPoint> k1(5, KeyPoint(Point2f(10, 10), 4.f, 0.f)), k2 = k1;
     std::vector<double> r(5, 0.95);  // all above the ratio threshold

@@ -146,12 +146,24 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 
     /** Ratio densities; empty (the default) means the shipped prior of `detector`
         (beem::RatioPrior::createDefault(detector)). beem::RatioPrior::load reads one that
-        samples/beem_learn_prior learned (doc/priors.md, "Calibrating for a new detector"). */
+        samples/beem_learn_prior learned (doc/priors.md, "Calibrating for a new detector"). In
+        Python: setRatioPrior() and usedRatioPrior(). */
     Ptr<beem::RatioPrior> ratioPrior;
     /** P_om; empty (the default) means the shipped distribution of `detector`
         (beem::OutlierSupportDistribution::createDefault(detector)); beem::OutlierSupportDistribution::load
-        reads it from the same file as the ratio densities. */
+        reads it from the same file as the ratio densities. In Python: setOutlierSupport() and
+        usedOutlierSupport(). */
     Ptr<beem::OutlierSupportDistribution> outlierSupport;
+
+    /** Sets ratioPrior (Python's way to it: the binding cannot hand out an empty Ptr). */
+    CV_WRAP void setRatioPrior(const Ptr<beem::RatioPrior>& prior) { ratioPrior = prior; }
+    /** Sets outlierSupport. */
+    CV_WRAP void setOutlierSupport(const Ptr<beem::OutlierSupportDistribution>& pom) { outlierSupport = pom; }
+    /** The ratio densities a call with these parameters uses: ratioPrior, or when it is empty the
+        shipped prior of `detector`. Never empty. */
+    CV_WRAP Ptr<beem::RatioPrior> usedRatioPrior() const;
+    /** The P_om a call with 2-SIFT samples uses: outlierSupport, or the shipped one of `detector`. */
+    CV_WRAP Ptr<beem::OutlierSupportDistribution> usedOutlierSupport() const;
 };
 
 /** @brief What findFundamentalMatBEEM did. */
@@ -240,11 +252,12 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         OutputArray mask = noArray(),
                                         const BEEMParams& params = BEEMParams());
 
-/** @overload Also fills @p report. */
-CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
-                                        const std::vector<KeyPoint>& keypoints2, InputArray ratios,
-                                        OutputArray mask, const BEEMParams& params,
-                                        CV_OUT BEEMReport& report);
+/** @overload Also fills @p report. In Python this overload is findFundamentalMatBEEMWithReport, so
+that `params` can be passed by keyword there and here alike. */
+CV_EXPORTS_AS(findFundamentalMatBEEMWithReport)
+Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                           InputArray ratios, OutputArray mask, const BEEMParams& params,
+                           CV_OUT BEEMReport& report);
 
 /** @overload The shape of cv::findFundamentalMat(points1, points2, method, ransacReprojThreshold,
 confidence, maxIters, mask): the other parameters keep their defaults. */
@@ -287,10 +300,11 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, 
                                         OutputArray mask = noArray(),
                                         const BEEMParams& params = BEEMParams());
 
-/** @overload Also fills @p report (BEEMReport::sampleKind = SAMPLE_POINTS). */
-CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
-                                        OutputArray mask, const BEEMParams& params,
-                                        CV_OUT BEEMReport& report);
+/** @overload Also fills @p report (BEEMReport::sampleKind = SAMPLE_POINTS). In Python:
+findFundamentalMatBEEMWithReport. */
+CV_EXPORTS_AS(findFundamentalMatBEEMWithReport)
+Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios, OutputArray mask,
+                           const BEEMParams& params, CV_OUT BEEMReport& report);
 
 /** @overload For cv::Mat (and cv::Mat_) points, which also convert to std::vector<KeyPoint> (through
 Mat's conversion operator) and would make the call ambiguous; forwards to the InputArray overload. */
