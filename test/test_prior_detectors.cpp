@@ -182,6 +182,13 @@ TEST(BEEM_PriorDetectors, stretch_range_is_the_priors) {
     std::remove(file.c_str());
     expectThrowNaming([&] { prior.setInlierStretchRange(0, 1); }, "stretch range");
     expectThrowNaming([&] { prior.setInlierStretchRange(2, 1); }, "stretch range");
+    // A shipped prior is shared by every call: it cannot be changed, and stays as it was.
+    for (int d : {DETECTOR_SIFT, DETECTOR_ORB, DETECTOR_AKAZE}) {
+        const Vec2d range = RatioPrior::createDefault(d)->inlierStretchRange();
+        expectThrowNaming([&] { RatioPrior::createDefault(d)->setInlierStretchRange(1, 1); },
+                          "shipped prior");
+        EXPECT_EQ(range, RatioPrior::createDefault(d)->inlierStretchRange()) << d;
+    }
 }
 
 // alpha-hat of each detector's shipped prior, as findFundamentalMatBEEM fits it.

@@ -58,7 +58,7 @@ BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
       pom_(pom),
       pointSamples_(pointSamples),
       sampleSize_(pointSamples ? 7 : 2),
-      scorer_(corr, params.threshold),
+      scorer_(corr, params.threshold, pointSamples),
       degeneracy_(corr, params.threshold) {}
 
 void BEEMSearch::bestUpdated(const Model& best) {

@@ -60,17 +60,35 @@ int priorDetectorFromName(const String& name) {
     return -1;
 }
 
+Ptr<RatioPrior> RatioPrior::shippedPrior(const Ptr<RatioPrior>& prior) {
+    prior->shipped_ = true;
+    return prior;
+}
+
 Ptr<RatioPrior> RatioPrior::createDefault(int detector) {
     checkDetector(detector, "RatioPrior::createDefault");
-    // Built once per detector: the KDE tables are shared by every call of the estimator.
-    static const Ptr<RatioPrior> priors[] = {
-        makePrior(toVector(sift::kDefaultInlierRatios), toVector(sift::kDefaultOutlierRatios),
-                  sift::kDefaultInlierStretchRange),
-        makePrior(toVector(orb::kDefaultInlierRatios), toVector(orb::kDefaultOutlierRatios),
-                  orb::kDefaultInlierStretchRange),
-        makePrior(toVector(akaze::kDefaultInlierRatios), toVector(akaze::kDefaultOutlierRatios),
-                  akaze::kDefaultInlierStretchRange)};
-    return priors[detector];
+    // Built once per detector, on its first use (a process that only uses SIFT builds SIFT's
+    // alone: each costs ~0.5 ms), and shared by every call of the estimator.
+    switch (detector) {
+        case DETECTOR_ORB: {
+            static const Ptr<RatioPrior> orbPrior = shippedPrior(
+                makePrior(toVector(orb::kDefaultInlierRatios), toVector(orb::kDefaultOutlierRatios),
+                          orb::kDefaultInlierStretchRange));
+            return orbPrior;
+        }
+        case DETECTOR_AKAZE: {
+            static const Ptr<RatioPrior> akazePrior = shippedPrior(
+                makePrior(toVector(akaze::kDefaultInlierRatios), toVector(akaze::kDefaultOutlierRatios),
+                          akaze::kDefaultInlierStretchRange));
+            return akazePrior;
+        }
+        default: {
+            static const Ptr<RatioPrior> siftPrior = shippedPrior(
+                makePrior(toVector(sift::kDefaultInlierRatios), toVector(sift::kDefaultOutlierRatios),
+                          sift::kDefaultInlierStretchRange));
+            return siftPrior;
+        }
+    }
 }
 
 std::vector<String> RatioPrior::defaultTrainingImages(int detector) {
@@ -87,11 +105,24 @@ std::vector<String> RatioPrior::defaultTrainingImages(int detector) {
 
 Ptr<OutlierSupportDistribution> OutlierSupportDistribution::createDefault(int detector) {
     checkDetector(detector, "OutlierSupportDistribution::createDefault");
-    static const Ptr<OutlierSupportDistribution> poms[] = {
-        makePtr<OutlierSupportDistribution>(toVector(sift::kDefaultOutlierSupportFractions)),
-        makePtr<OutlierSupportDistribution>(toVector(orb::kDefaultOutlierSupportFractions)),
-        makePtr<OutlierSupportDistribution>(toVector(akaze::kDefaultOutlierSupportFractions))};
-    return poms[detector];
+    // Built once per detector, on its first use, as RatioPrior::createDefault's.
+    switch (detector) {
+        case DETECTOR_ORB: {
+            static const Ptr<OutlierSupportDistribution> orbPom =
+                makePtr<OutlierSupportDistribution>(toVector(orb::kDefaultOutlierSupportFractions));
+            return orbPom;
+        }
+        case DETECTOR_AKAZE: {
+            static const Ptr<OutlierSupportDistribution> akazePom =
+                makePtr<OutlierSupportDistribution>(toVector(akaze::kDefaultOutlierSupportFractions));
+            return akazePom;
+        }
+        default: {
+            static const Ptr<OutlierSupportDistribution> siftPom =
+                makePtr<OutlierSupportDistribution>(toVector(sift::kDefaultOutlierSupportFractions));
+            return siftPom;
+        }
+    }
 }
 
 }  // namespace beem

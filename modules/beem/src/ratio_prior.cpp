@@ -159,6 +159,10 @@ void RatioPrior::write(FileStorage& fs) const {
 }
 
 void RatioPrior::setInlierStretchRange(double lo, double hi) {
+    if (shipped_)
+        CV_Error(Error::StsError,
+                 "RatioPrior::setInlierStretchRange: this is a shipped prior (createDefault), shared by "
+                 "every call of the process; change a copy, RatioPrior(inlierSamples(), outlierSamples())");
     if (!(lo > 0 && lo <= hi && std::isfinite(hi)))
         CV_Error_(Error::StsOutOfRange,
                   ("RatioPrior: inlier stretch range [%g, %g] must have 0 < lo <= hi < inf", lo, hi));

@@ -13,8 +13,8 @@ namespace detail {
 // C++11 needs the definition of a static member that is bound to a reference (std::min below).
 const int SupportScorer::kBlock;
 
-SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold)
-    : corr_(corr), n_((int)corr.size()), thr2_(threshold * threshold) {
+SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly)
+    : corr_(corr), n_((int)corr.size()), thr2_(threshold * threshold), centresOnly_(centresOnly) {
     // The float frame: the centroid of each view's centres, and one scale for both views (so that
     // the gradient, hence the threshold, scales by one factor) that brings the spread to order one.
     double sum[4] = {0, 0, 0, 0};
@@ -156,6 +156,18 @@ bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
 int SupportScorer::verdicts(const double* f, const FloatModel& model, int start, int count, bool dense,
                             unsigned char* ok) const {
     float lo[kBlock], hi[kBlock];
+    if (centresOnly_) {
+        // The other three points are the centre, with its threshold: every verdict is that of
+        // sampsonMargin in doubles, so the centre's is the four points', at a quarter of the work.
+        centreBounds(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start], &fy2_[0][start], count, fThr2_,
+                     lo, hi);
+        int m = 0;
+        for (int j = 0; j < count; j++) {
+            ok[j] = lo[j] > 0 || (!(hi[j] < 0) && centreConsistent(f, start + j));
+            m += ok[j];
+        }
+        return m;
+    }
     if (dense) {
         // Many centres pass: all four points of the whole block in one vectorised pass.
         const float* x1[4] = {&fx1_[0][start], &fx1_[1][start], &fx1_[2][start], &fx1_[3][start]};

@@ -23,8 +23,10 @@ namespace detail {
     again in double precision, so the verdicts are those of sampsonMargin in doubles, bit for bit. */
 class SupportScorer {
 public:
-    /** @p corr must outlive the scorer (the double-precision verdicts read it). */
-    SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold);
+    /** @p corr must outlive the scorer (the double-precision verdicts read it). With
+        @p centresOnly, every correspondence's three other points are its centre (point
+        correspondences), and only the centre is tested. */
+    SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly = false);
 
     int size() const { return n_; }
     /** Support of F; members written to @p members, in increasing order, when not null. With
@@ -62,6 +64,7 @@ private:
     const std::vector<SiftCorrespondence>& corr_;  // outlives the scorer
     int n_;
     double thr2_;
+    bool centresOnly_;
     // The single-precision copies, in the frame x~ = (x - centre) * scale_ of each view, and the
     // thresholds in that frame (times scale_^2).
     std::vector<float> fx1_[4], fy1_[4], fx2_[4], fy2_[4], fOffThreshold2_;

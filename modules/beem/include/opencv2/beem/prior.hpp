@@ -60,7 +60,9 @@ public:
 
     /** The range [lo, hi] of the inlier density's stretch that fitInlierRateEM searches, 0 < lo <= hi
         (lo = hi: that stretch alone). Default [0.7, 2.5], chosen for SIFT on the training warps; each
-        shipped prior has the range chosen for its detector on the training data (doc/priors.md). */
+        shipped prior has the range chosen for its detector on the training data (doc/priors.md).
+        Throws on a shipped prior (createDefault()): it is shared by every call of the process;
+        change a copy, RatioPrior(p->inlierSamples(), p->outlierSamples()). */
     CV_WRAP void setInlierStretchRange(double lo, double hi);
     CV_WRAP Vec2d inlierStretchRange() const { return Vec2d(stretchLo_, stretchHi_); }
 
@@ -115,6 +117,7 @@ public:
                                             double ratioThreshold) const;
 
 private:
+    static Ptr<RatioPrior> shippedPrior(const Ptr<RatioPrior>& prior);  // marks it shipped
     double densityFromTable(const std::vector<float>& table, double r) const;
     // Bayes' rule given the two CDFs at the ratio threshold, which condition the densities.
     double inlierProbability(double r, double alpha, double scale, double inlierMass,
@@ -125,6 +128,7 @@ private:
     // CDFs in O(1), exactly (the scale fit evaluates them about 1300 times per call).
     std::vector<int> inlierCells_, outlierCells_;
     double stretchLo_ = 0.7, stretchHi_ = 2.5;
+    bool shipped_ = false;  // a createDefault() instance, shared: not to be changed
 };
 
 /** @brief P_om: the distribution of the support of outlier models (Section V).
