@@ -20,36 +20,12 @@ CV_ENUM(Matcher, MATCHER_RATIO_MATCH, MATCHER_BF)
 
 namespace {
 
-struct AloeFeatures {
-    std::vector<KeyPoint> k1, k2;
-    Mat d1, d2;
-};
-
-// Detected once per descriptor, outside every timed loop.
-const AloeFeatures& aloeFeatures(int descriptor) {
-    static AloeFeatures cache[2];
-    AloeFeatures& f = cache[descriptor];
-    if (f.k1.empty()) {
-        const Mat im1 = imread(sampleDataDir() + "/aloeL.jpg", IMREAD_GRAYSCALE);
-        const Mat im2 = imread(sampleDataDir() + "/aloeR.jpg", IMREAD_GRAYSCALE);
-        CV_Assert(!im1.empty() && !im2.empty());
-        Ptr<Feature2D> detector;
-        if (descriptor == DESCRIPTOR_ORB)
-            detector = ORB::create(5000);
-        else
-            detector = SIFT::create(5000);
-        detector->detectAndCompute(im1, noArray(), f.k1, f.d1);
-        detector->detectAndCompute(im2, noArray(), f.k2, f.d2);
-    }
-    return f;
-}
-
 typedef tuple<Descriptor, Matcher> Descriptor_Matcher;
 typedef perf::TestBaseWithParam<Descriptor_Matcher> Aloe5000;
 
 PERF_TEST_P(Aloe5000, knnMatch2, testing::Combine(Descriptor::all(), Matcher::all())) {
     const int descriptor = get<0>(GetParam());
-    const AloeFeatures& f = aloeFeatures(descriptor);
+    const AloeFeatures& f = aloeFeatures(descriptor == DESCRIPTOR_ORB);
     std::vector<KeyPoint> k1, k2;
     std::vector<float> ratios;
     std::vector<DMatch> matches;

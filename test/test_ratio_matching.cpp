@@ -96,32 +96,9 @@ TEST(BEEM_FromKnnMatches, rejectsBadLists) {
     EXPECT_NO_THROW(fromKnnMatches(query, train, {{DMatch(9, 9, 1.f)}}, k1, k2, ratios, matches));
 }
 
-struct Features {
-    std::vector<KeyPoint> k1, k2;
-    Mat d1, d2;
-};
-
-const Features& aloeFeatures(bool binary) {
-    static Features cache[2];
-    Features& f = cache[binary];
-    if (f.k1.empty()) {
-        const Mat im1 = imread(sampleDataDir() + "/aloeL.jpg", IMREAD_GRAYSCALE);
-        const Mat im2 = imread(sampleDataDir() + "/aloeR.jpg", IMREAD_GRAYSCALE);
-        CV_Assert(!im1.empty() && !im2.empty());
-        Ptr<Feature2D> detector;
-        if (binary)
-            detector = ORB::create(5000);
-        else
-            detector = SIFT::create(5000);
-        detector->detectAndCompute(im1, noArray(), f.k1, f.d1);
-        detector->detectAndCompute(im2, noArray(), f.k2, f.d2);
-    }
-    return f;
-}
-
 // The matches that exact 2-NN search accepts at ratio 0.8, and how many of them ratioMatch keeps
 // (same train keypoint, ratio at most 0.8 too).
-void expectRetention(const Features& f, int normType) {
+void expectRetention(const AloeFeatures& f, int normType) {
     std::vector<std::vector<DMatch>> exact;
     BFMatcher(normType).knnMatch(f.d1, f.d2, exact, 2);
     std::vector<KeyPoint> k1, k2;
@@ -168,7 +145,7 @@ TEST(BEEM_RatioMatch, orbKeepsWhatExactSearchAccepts) { expectRetention(aloeFeat
 
 TEST(BEEM_RatioMatch, sameResultWhateverTheThreadsAndRNGState) {
     for (bool binary : {false, true}) {
-        const Features& f = aloeFeatures(binary);
+        const AloeFeatures& f = aloeFeatures(binary);
         std::vector<KeyPoint> k1, k2;
         std::vector<float> ra, rb;
         std::vector<DMatch> a, b;
@@ -192,7 +169,7 @@ TEST(BEEM_RatioMatch, sameResultWhateverTheThreadsAndRNGState) {
 TEST(BEEM_RatioMatch, resultFeedsTheEstimatorAndTheMaskMapsBack) {
     // A rectified pair: the inliers BEEM finds, taken back through matches[i] to the caller's
     // keypoints, lie on the same image row.
-    const Features& f = aloeFeatures(false);
+    const AloeFeatures& f = aloeFeatures(false);
     std::vector<KeyPoint> k1, k2;
     std::vector<float> ratios;
     std::vector<DMatch> matches;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <opencv2/beem.hpp>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -34,6 +35,29 @@ static void detectFeatures(int detector, const Mat& image, double scale, std::ve
     if (scale != 1) resize(gray, gray, Size(), scale, scale, INTER_AREA);
     size = gray.size();
     createPriorFeatures(detector)->detectAndCompute(gray, noArray(), keypoints, descriptors);
+}
+
+static AloeFeatures detectAloeFeatures(bool binary) {
+    AloeFeatures f;
+    const Mat im1 = imread(sampleDataDir() + "/aloeL.jpg", IMREAD_GRAYSCALE);
+    const Mat im2 = imread(sampleDataDir() + "/aloeR.jpg", IMREAD_GRAYSCALE);
+    if (im1.empty() || im2.empty())
+        CV_Error_(Error::StsError,
+                  ("aloeFeatures: cannot read aloeL.jpg / aloeR.jpg in %s", sampleDataDir().c_str()));
+    const Ptr<Feature2D> detector =
+        binary ? Ptr<Feature2D>(ORB::create(5000)) : Ptr<Feature2D>(SIFT::create(5000));
+    detector->detectAndCompute(im1, noArray(), f.k1, f.d1);
+    detector->detectAndCompute(im2, noArray(), f.k2, f.d2);
+    return f;
+}
+
+const AloeFeatures& aloeFeatures(bool binary) {
+    if (binary) {
+        static const AloeFeatures orb = detectAloeFeatures(true);
+        return orb;
+    }
+    static const AloeFeatures sift = detectAloeFeatures(false);
+    return sift;
 }
 
 TwoViewCase matchFeatures(int detector, const std::vector<KeyPoint>& keypoints1, const Mat& descriptors1,

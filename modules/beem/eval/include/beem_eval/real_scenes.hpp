@@ -35,6 +35,15 @@ TwoViewCase matchImages(const Mat& image1, const Mat& image2, double scale1 = 1,
 TwoViewCase matchImageFiles(const std::string& path1, const std::string& path2, double scale1 = 1,
                             double scale2 = 1, int detector = DETECTOR_SIFT);
 
+/** @brief Keypoints and descriptors of the full-size aloe pair (aloeL.jpg, aloeR.jpg of
+sampleDataDir(), grayscale) for the matching tests and perf tests: SIFT::create(5000), or with
+@p binary ORB::create(5000). Detected once per process and kind. */
+struct AloeFeatures {
+    std::vector<KeyPoint> k1, k2;
+    Mat d1, d2;
+};
+const AloeFeatures& aloeFeatures(bool binary);
+
 /** The fundamental matrix of a rectified pair, x_R = x_L - d, y_R = y_L: x2^T F x1 = y1 - y2 = 0 with
     F = [[0, 0, 0], [0, 0, -1], [0, 1, 0]]. */
 Matx33d rectifiedPairFundamental();
