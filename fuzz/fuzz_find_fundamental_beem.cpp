@@ -205,6 +205,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     p.screenLocalHypotheses = in.ConsumeBool();
     p.exploitSetsOnce = in.ConsumeBool();
     p.sweepIfDegenerate = in.ConsumeBool();
+    p.exploitationRestartGain = paramValue(in, p.exploitationRestartGain, -1, 2);
+    p.inlierRateByLikelihood = in.ConsumeBool();
+    p.detector = intParam(in, p.detector, -2, 4);  // the shipped priors of SIFT, ORB, AKAZE, or invalid
     const bool maskWanted = in.ConsumeBool();
     const int n = in.ConsumeIntegralInRange<int>(0, 300);
     const bool otherLength = in.ConsumeIntegralInRange<int>(0, 31) == 0;
