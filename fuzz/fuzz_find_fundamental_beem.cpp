@@ -4,8 +4,8 @@
 // (every layout and type an InputArray can carry) and BEEMParams, through all three overloads.
 // Each input either throws a cv::Exception raised by the estimator's own checks (its message names
 // findFundamentalMatBEEM) or returns a result that keeps the API's promises; anything else (a
-// crash, a sanitizer finding, another exception, a broken promise) is a finding. See doc/bad-input.md
-// and scripts/fuzz.sh.
+// crash, a sanitizer finding, another exception, a broken promise) is a finding. See
+// modules/beem/doc/bad-input.md and scripts/fuzz.sh.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cmath>

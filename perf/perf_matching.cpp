@@ -2,7 +2,8 @@
 //
 // 2-NN matching of 5000 x 5000 descriptors of the aloe pair: beem::ratioMatch (cv::flann kd-trees for
 // SIFT, LSH for ORB, index build included) against exact search with cv::BFMatcher. Accuracy (how many
-// exact matches ratioMatch keeps) is asserted in test_ratio_matching.cpp; doc/matching.md has both.
+// exact matches ratioMatch keeps) is asserted in test_ratio_matching.cpp; modules/beem/doc/matching.md
+// has both.
 #include <opencv2/imgcodecs.hpp>
 
 #include "beem_eval/real_scenes.hpp"

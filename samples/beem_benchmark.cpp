@@ -3,7 +3,8 @@
 // The benchmark report of issue #5: BEEM against cv::findFundamentalMat's USAC and RANSAC flags on
 // a grid of synthetic scenes (N x inlier rate x degenerate share), with repeated runs. Writes a
 // Markdown report (median time and success rate of each method, the BEEM / USAC_DEFAULT time ratio,
-// the machine and the command) and a PNG plot. scripts/benchmark.sh runs it for doc/benchmark.md.
+// the machine and the command) and a PNG plot. scripts/benchmark.sh runs it for
+// modules/beem/doc/benchmark.md.
 //
 // Everything is measured in this one process, runs interleaved, so that the ratio between methods
 // is fair even when the machine is loaded: a background job slows all methods of a run alike.
@@ -191,8 +192,8 @@ int main(int argc, char** argv) {
         "{plot-n | 300 | N of the time-against-inlier-rate panel (nearest grid value)}"
         "{plot-rate | 0.4 | inlier rate of the time-against-N panel (nearest grid value)}"
         "{plot-share | 0.7 | degenerate share of both panels (nearest grid value)}"
-        "{out-md | doc/benchmark.md | Markdown report}"
-        "{out-png | doc/benchmark.png | plot}"
+        "{out-md | modules/beem/doc/benchmark.md | Markdown report}"
+        "{out-png | modules/beem/doc/benchmark.png | plot}"
         "{out-csv | | optional CSV of every cell and method}"
         "{real | true | also time the real pairs: aloe at 1/2 and full size, the chessboard rig, graf1/graf3}"
         "{profile-sizes | 300,10000 | N of the per-stage profile of BEEM (empty: none)}"
@@ -349,7 +350,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "cannot write %s\n", outMd.c_str());
         return 1;
     }
-    md << "# Benchmark: BEEM against OpenCV's USAC and RANSAC\n\n"
+    md << "# Benchmark: BEEM against OpenCV's USAC and RANSAC {#beem_benchmark}\n\n"
        << "Generated " << utcNow() << " by\n\n```\n"
        << command << "\n```\n\n"
        << "- Machine: " << firstLineValue("/proc/cpuinfo", "model name") << ", " << getNumberOfCPUs()

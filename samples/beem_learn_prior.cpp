@@ -8,7 +8,7 @@
 //     are (rescale, blur, noise, JPEG);
 //   - P_om samples, the chance support of 2-SIFT-NSC models fitted to two wrong matches, on
 //     unrelated pairs of training images (beem::priorTrainingUnrelatedPairs()).
-// No image of the tests is read (beem::accuracyTestImages(); doc/priors.md lists both).
+// No image of the tests is read (beem::accuracyTestImages(); modules/beem/doc/priors.md lists both).
 // --evaluate prints the error of the inlier-rate fit on the training warps, each warp's image left
 // out of the prior it is fitted with: what the fit's constants were chosen on.
 #include <cstdio>
@@ -439,8 +439,8 @@ int main(int argc, char** argv) {
           << " --seed=" << parser.get<int>("seed") << " --threshold=" << threshold
           << (realInSamples ? " --real-in-samples=true" : "")
           << " --inc=<this file>\n"
-             "// from the training images of Debian's opencv-doc (doc/priors.md), none of which a test "
-             "reads:\n"
+             "// from the training images of Debian's opencv-doc (modules/beem/doc/priors.md), none of "
+             "which a test reads:\n"
              "// S_in and S_out from random homography warps (sharp, degraded, tilted, tilted and degraded\n"
              "// in turn) of\n//  ";
         for (const std::string& name : images) f << " " << name;

@@ -4,7 +4,7 @@
 // call (the fastest of --runs, index build included) and the share of the matches that exact search
 // accepts at ratio 0.8 which ratioMatch keeps (same train keypoint, ratio at most 0.8). SIFT descriptors
 // over a grid of kd-tree parameters, ORB descriptors over a grid of LSH parameters. Prints Markdown tables
-// (doc/matching.md).
+// (modules/beem/doc/matching.md).
 //
 //   beem_match_benchmark [image1 image2] [--features=5000] [--runs=7] [--threads=N] [--homography=H.xml]
 #include <algorithm>

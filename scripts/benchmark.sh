@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the benchmark report: builds samples/beem_benchmark and runs it on the synthetic grid
 # of issue #5 (N x inlier rate x degenerate share, BEEM against USAC and RANSAC), writing
-# doc/benchmark.md and doc/benchmark.png. Options go to beem_benchmark as --key=value, e.g.
+# modules/beem/doc/benchmark.md and modules/beem/doc/benchmark.png. Options go to beem_benchmark as
+# --key=value, e.g.
 #
 #   scripts/benchmark.sh --runs=5
 #   scripts/benchmark.sh --runs=3 --sizes=300,3000 --rates=0.1,0.4 --shares=0.7 --methods=BEEM,USAC_DEFAULT
@@ -20,6 +21,6 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 # Two jobs at most: the benchmark machine has two cores, and a build in the way skews the times.
 cmake --build "$build" --target beem_benchmark --parallel 2
-mkdir -p doc
+mkdir -p modules/beem/doc
 # The report quotes this script's command line, which is what regenerates it.
 "$build/samples/beem_benchmark" --command="scripts/benchmark.sh${*:+ $*}" "$@"

@@ -17,11 +17,11 @@ data_dir=$cache_dir/data
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev
           clang-format xz-utils
           clang libclang-rt-14-dev)  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
-# The images of the tests (doc/priors.md, "test images")...
+# The images of the tests (modules/beem/doc/priors.md, "test images")...
 data_files=(aloeL.jpg aloeR.jpg aloeGT.png graf1.png graf3.png H1to3p.xml box.png box_in_scene.png)
 for i in 01 02 03 04 05 06 07 08 09 11 12 13 14; do data_files+=("left$i.jpg" "right$i.jpg"); done
 # ... and those that samples/beem_learn_prior learns the default priors from, disjoint from them
-# (doc/priors.md, "training images"; beem::priorTrainingImages()). Not left.jpg / right.jpg: the
+# (modules/beem/doc/priors.md, "training images"; beem::priorTrainingImages()). Not left.jpg / right.jpg: the
 # chessboard rig takes every left*.jpg with its right*.jpg.
 data_files+=(building.jpg home.jpg fruits.jpg baboon.jpg messi5.jpg board.jpg butterfly.jpg starry_night.jpg
              squirrel_cls.jpg aero1.jpg aero3.jpg leuvenA.jpg leuvenB.jpg basketball1.png basketball2.png

@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
-// Every bad or degenerate input of doc/bad-input.md and what it gets: one table row there, one row
-// of a table here, under the same name.
+// Every bad or degenerate input of modules/beem/doc/bad-input.md and what it gets: one table row
+// there, one row of a table here, under the same name.
 #include "test_accuracy_common.hpp"
 #include "test_precomp.hpp"
 
@@ -19,7 +19,7 @@ struct Call {
     BEEMParams params;
 };
 
-// What the call gets, as the table of doc/bad-input.md says it.
+// What the call gets, as the table of modules/beem/doc/bad-input.md says it.
 enum Outcome {
     THROWS,        // cv::Exception whose message holds `names`
     EMPTY,         // an empty F, the mask all zeros, report.modelFound false
@@ -31,7 +31,7 @@ enum Outcome {
 };
 
 struct Row {
-    std::string name;  // the row of doc/bad-input.md
+    std::string name;  // the row of modules/beem/doc/bad-input.md
     Call call;
     Outcome outcome;
     std::string names;  // THROWS: a part of the message

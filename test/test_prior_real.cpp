@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
 // The default prior on real pairs it never saw (issue #14): it is learned from the training images
-// of doc/priors.md, and these tests read only the test images, so alpha-hat here is measured out
+// of modules/beem/doc/priors.md, and these tests read only the test images, so alpha-hat here is measured out
 // of sample. Labelled pairs: aloe (ground-truth disparity), the chessboard rig's pairs (calibrated F)
 // and graf1 / graf3 (homography), each also with image 2 degraded twice (rescale 0.5-0.7, blur
 // 1-2, noise 3-8, JPEG 30-60, fixed seeds); and unrelated pairs, whose inlier rate is 0.
@@ -79,7 +79,7 @@ TEST(BEEM_Prior_Real, estimate_is_the_reports) {
 // Issue #14's bar for sharp real pairs, mean |alpha-hat - alpha| <= 0.05, is not met (measured
 // 0.118: the chessboard pairs 0.119, over by 0.10 on average, graf 0.16 under; aloe 0.06 over), hence
 // disabled; run it with --gtest_also_run_disabled_tests. On the training warps the same fit's
-// error is 0.035 on sharp warps and 0.06 on the real training pairs (doc/priors.md).
+// error is 0.035 on sharp warps and 0.06 on the real training pairs (modules/beem/doc/priors.md).
 TEST(BEEM_Prior_Real, DISABLED_inlier_rate_of_clean_test_pairs) {
     const std::vector<RateCase> cases = rateCases(false);
     ASSERT_GE(cases.size(), 12u);

@@ -1,7 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
 // knnMatch output to BEEM's inputs, and the approximate 2-NN ratio matcher (cv::flann: randomized
-// kd-trees for float descriptors, LSH for binary ones). doc/matching.md has the measurements.
+// kd-trees for float descriptors, LSH for binary ones). modules/beem/doc/matching.md has the measurements.
 #include <opencv2/flann.hpp>
 
 #include "precomp.hpp"

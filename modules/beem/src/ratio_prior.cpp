@@ -283,7 +283,7 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     std::vector<double> fo(m), fi(m);
     for (size_t b = 0; b < m; b++) fo[b] = outlierDensity(center[b]) / outMass;
     // The stretches tried: 41 even in log over [0.7, 2.5], chosen on the training warps of the
-    // default prior (doc/priors.md).
+    // default prior (modules/beem/doc/priors.md).
     const double minScale = 0.7, maxScale = 2.5;
     const int steps = adaptScale ? 41 : 1;
     const auto scaleAt = [&](int k) {

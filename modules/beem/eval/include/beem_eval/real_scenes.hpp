@@ -188,7 +188,7 @@ TwoViewCase makeUnrelatedCase(const std::string& path1, const std::string& path2
                               double scale2 = 1);
 
 /** @brief The image files of opencv-doc that samples/beem_learn_prior learns the default priors
-from (doc/priors.md): single images warped onto themselves, and the images of the unrelated pairs
+from (modules/beem/doc/priors.md): single images warped onto themselves, and the images of the unrelated pairs
 of priorTrainingUnrelatedPairs(). None of them is used by a test: see accuracyTestImages(). */
 std::vector<std::string> priorTrainingImages();
 /** The images warped onto themselves (with degradations) for the ratio samples S_in and S_out. */
