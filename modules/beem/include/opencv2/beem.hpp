@@ -14,10 +14,24 @@
 Robust estimation of the fundamental matrix from SIFT correspondences, after L. Goshen and
 I. Shimshoni, "Balanced Exploration and Exploitation Model Search for Efficient Epipolar Geometry
 Estimation" @cite Goshen2008BEEM. The estimator uses the keypoints' scale and orientation (a
-hypothesis from two SIFT correspondences), each match's nearest/second-nearest distance ratio (an
-inlier prior), and a search that balances global exploration, local exploration around the best
-model and LO-RANSAC exploitation. It is meant for scenes where USAC fails: few inliers (10-30%)
-and most of them on a plane or in one small region.
+hypothesis from two SIFT correspondences @cite Lowe2004SIFT), each match's nearest/second-nearest
+distance ratio (an inlier prior), and a search that balances global exploration, local exploration
+around the best model and LO-RANSAC exploitation @cite Chum2003LORANSAC. It is meant for scenes
+where the USAC estimators of cv::findFundamentalMat @cite Raguram2013USAC fail: few inliers
+(10-30%) and most of them on a plane or in one small region.
+
+Like PROSAC @cite Chum2005PROSAC, BEEM lets the quality of a match guide the sampling, but it draws
+by an inlier probability learned from the ratio rather than in the ratio's order. Two changes to
+the paper's Algorithm 1 are on by default and can be turned off: the final sweep runs only when the
+best support looks degenerate (a homography test on the support, in the spirit of DEGENSAC
+@cite Chum2005DEGENSAC; BEEMParams::sweepIfDegenerate), and hypotheses after the best model is
+certain are screened by a sequential probability ratio test @cite Matas2005SPRT
+(BEEMParams::screenLocalHypotheses).
+
+The entry point is cv::findFundamentalMatBEEM, with cv::BEEMParams and cv::BEEMReport; its inputs
+come from cv::beem::ratioMatch (descriptors) or cv::beem::fromKnnMatches (the output of
+cv::DescriptorMatcher::knnMatch). The pages: @ref tutorial_table_of_content_beem,
+@ref beem_migration, @ref beem_method, @ref beem_priors, @ref beem_benchmark, @ref beem_bad_input.
 
 @{
   @defgroup beem_prior Inlier priors: ratio densities and the outlier-model support distribution
@@ -37,73 +51,96 @@ class OutlierSupportDistribution;
 
 /** @brief Parameters of findFundamentalMatBEEM.
 
-Every constant of the paper is a field; the defaults are the paper's unless said otherwise.
+Every constant of the paper @cite Goshen2008BEEM is a field; the defaults are the paper's unless
+said otherwise. The defaults suit SIFT keypoints in images of a few hundred to a few thousand
+pixels across; the threshold is the one to look at first (@ref tutorial_beem_two_view).
 */
 struct CV_EXPORTS_W_SIMPLE BEEMParams {
+    /** @brief Every field at its default (the value each field's description ends with). */
     CV_WRAP BEEMParams();
 
-    /** Sampson distance (px) under which a keypoint's centre point is consistent with a model.
+    /** @brief Sampson distance (px) @cite Hartley2004MVG under which a keypoint's centre point is
+        consistent with a model.
         The three other points of a keypoint use `threshold * sqrt(s * s')`, s = KeyPoint::size/2.
         Default 1.5. */
     CV_PROP_RW double threshold;
-    /** Confidence: a model is returned only when the probability P_q that it is not an outlier
-        model reaches it; also used in the standard RANSAC bound (eq. 1) that ends a search whose
+    /** @brief Confidence: a model is returned only when the probability P_q that it is not an
+        outlier model reaches it.
+
+        Also used in the standard RANSAC bound (eq. 1) @cite Fischler1981RANSAC that ends a search whose
         best model never reaches P_q = 1. Without a certain model (P_q < 1) after 100 global samples,
         the search also ends at eq. (1)'s bound for the smallest support whose P_q would be 1 (then
         no model it could return exists, with this confidence; BEEMReport::STOP_RANSAC_BOUND), and
-        screens its global hypotheses by the sequential test against that support rate
-        (BEEMReport::sprtRejections), so that random matches cost about what a solvable input of
-        the same size does (doc/benchmark.md, "Bounded cost"). Default 0.99. */
+        screens its global hypotheses by the sequential test @cite Matas2005SPRT against that
+        support rate (BEEMReport::sprtRejections), so that random matches cost about what a
+        solvable input of the same size does (@ref beem_bounded_cost). Default 0.99. */
     CV_PROP_RW double confidence;
-    /** Hard cap on all samples drawn (global, local exploration and exploitation). Default 10000. */
+    /** @brief Hard cap on all samples drawn (global, local exploration and exploitation). Default 10000. */
     CV_PROP_RW int maxIterations;
-    /** Seed of the estimator's own random generator; cv::theRNG() is not touched. Same seed and same
-        input give the same output. Default 0. */
+    /** @brief Seed of the estimator's own random generator; cv::theRNG() is not touched.
+
+        Same seed and same input give the same output. Default 0. */
     CV_PROP_RW int randomSeed;
-    /** Correspondences with a distance ratio above it are not used (mask 0), r_thresh. Default 0.8. */
+    /** @brief Correspondences with a distance ratio above it are not used (mask 0), r_thresh.
+        Lowe's 0.8 @cite Lowe2004SIFT. Default 0.8. */
     CV_PROP_RW double ratioThreshold;
-    /** Offset l of the three extra points from the keypoint centre, in KeyPoint::size units:
+    /** @brief Offset l of the three extra points from the keypoint centre, in KeyPoint::size units:
         l = 7/8 * w/2 with OpenCV SIFT's descriptor window w = 4 bins * 3 sigma = 6 * size.
         Default 2.625. */
     CV_PROP_RW double pointOffset;
-    /** N_F, the largest sample of the exploitation (LO-RANSAC) inner sampling; local exploration
-        draws N_F - 1 from the best support. Default 14. */
+    /** @brief N_F, the largest sample of the exploitation (LO-RANSAC @cite Chum2003LORANSAC) inner
+        sampling; local exploration draws N_F - 1 from the best support. Default 14. */
     CV_PROP_RW int maxInnerSample;
-    /** I_LO, exploitation iterations without improvement before leaving the state. Default 10. */
+    /** @brief I_LO, exploitation iterations without improvement before leaving the state
+        (LO-RANSAC @cite Chum2003LORANSAC). Default 10. */
     CV_PROP_RW int maxNoImprovement;
-    /** Support rate |S|/|C| above which a model cannot be an outlier model (the paper's 0.035):
+    /** @brief Support rate |S|/|C| above which a model cannot be an outlier model (the paper's 0.035).
+
+        
         P_om = 1 once even an outlier model of this rate would have fewer chance supporters than
         the best model but for a 1/1000 chance (at large |C|, just above the rate; at small |C|,
         a few more supporters). Default 0.035. */
     CV_PROP_RW double outlierSupportLimit;
-    /** N_R, the number of CDF equations of the inlier-rate least-squares fit, 1 to 10000. Default 20. */
+    /** @brief N_R, the number of CDF equations of the inlier-rate least-squares fit, 1 to 10000.
+        Default 20. */
     CV_PROP_RW int cdfPoints;
-    /** Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat cannot turn
-        the priors off. Default 0.05. */
+    /** @brief Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat
+        cannot turn the priors off. Default 0.05. */
     CV_PROP_RW double minPriorInlierRate;
-    /** When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the inlier
-        ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
+    /** @brief When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the
+        inlier ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
     CV_PROP_RW bool adaptPrior;
-    /** Fit alpha by maximum likelihood of the two-component mixture of ratios (the outlier density
+    /** @brief Fit alpha by maximum likelihood of the two-component mixture of ratios instead of the
+        paper's least squares.
+
+        The outlier density
         fixed, the inlier density stretched over [0.7, 2.5] with adaptPrior;
-        beem::RatioPrior::fitInlierRateEM) instead of the paper's least squares on cdfPoints CDF
+        beem::RatioPrior::fitInlierRateEM) instead of the least squares on cdfPoints CDF
         equations (beem::RatioPrior::fitInlierRate). Chosen on the prior's training warps, each
-        image left out of the prior it is fitted with (doc/priors.md): mean |alpha-hat - alpha|
+        image left out of the prior it is fitted with (@ref beem_priors): mean |alpha-hat - alpha|
         0.035 against 0.040 on sharp warps, 0.060 against 0.062 degraded, 0.23 against 0.36 tilted
         by 37-63 degrees, 0.11 against 0.15 tilted and degraded. Default true. */
     CV_PROP_RW bool inlierRateByLikelihood;
-    /** Most iterations minimising the Sampson error of the final rank-2 refit; they stop earlier
+    /** @brief Most iterations minimising the Sampson error of the final rank-2 refit.
+
+        They stop earlier
         once one lowers that error by less than a relative 1e-6. 0 to 1000. Default 5. */
     CV_PROP_RW int refineIterations;
-    /** Once P_q = 1, screen each hypothesis (of local exploration, and of the global samples that
-        confirm a non-degenerate S_best, see sweepIfDegenerate) with a sequential probability ratio
-        test (Wald; the SPRT of Chum and Matas) of its support rate against the bar of exploitation
+    /** @brief Once P_q = 1, screen each hypothesis with a sequential probability ratio test before
+        scoring it on all correspondences.
+
+        Each hypothesis (of local exploration, and of the global samples that
+        confirm a non-degenerate S_best, see sweepIfDegenerate) is tested by a sequential probability
+        ratio test (Wald @cite Wald1947Sequential; the SPRT of Chum and Matas @cite Matas2005SPRT
+        @cite Chum2008OptimalRANSAC) of its support rate against the bar of exploitation
         (the largest support local exploration has found) before scoring it on all
         correspondences. A hypothesis that would pass the bar is rejected with probability at most
         1/1000, and most of the |C| - |S_best| samples of the final phase are decided after a few
         correspondences instead of |C|. Default true. */
     CV_PROP_RW bool screenLocalHypotheses;
-    /** Run the exploitation state at most once on each support set. A run that reaches a set on
+    /** @brief Run the exploitation state at most once on each support set.
+
+        A run that reaches a set on
         which an earlier run of the search ended (I_LO inner samples in a row without improvement)
         stops there; that set is no larger than S_best. This counts I_LO per support set and search
         instead of per run, a change to Algorithm 1: there, each return to the set draws I_LO more
@@ -113,38 +150,48 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         without: the same success on the accuracy tests, and on the chessboard rig 260 of 260 runs
         with 147.3 against 147.4 inliers on average. Default true. */
     CV_PROP_RW bool exploitSetsOnce;
-    /** Run the final sweep only when S_best is degenerate. Once P_q = 1, Algorithm 1 explores
-        locally until |C| - |S_best| samples in a row (each a sample of S_best plus one
-        correspondence from outside it) have not changed S_best. That sweep is what finds the
-        inliers off a plane or off a small region, and it costs |C| hypotheses. With this on, it
-        runs only while S_best looks degenerate: a homography maps at least 85% of its centres
-        (within twice the threshold) or all but fewer than eight, or 85% of them lie in a region
-        under 0.3 of the radius that holds 85% of C (BEEMReport::planarFraction, ::supportSpread). An S_best
-       that is neither is confirmed by global exploration instead, until eq. (1)'s bound for 2-SIFT samples
-       drawn by P_in (w = the share of the P_in mass that S_best holds), and the search ends there
-       (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a change to Algorithm 1's
-       stopping rule; false gives the paper's. Measured on the benchmark grid: the same success in every cell,
-       and 2-6x less time from N = 300 up (at N = 10000, 70% inliers, 1359 samples became 16); on the accuracy
-       tests and the chessboard rig the same success. Default true. */
+    /** @brief Run the final sweep only when S_best is degenerate.
+
+        Once P_q = 1, Algorithm 1 explores locally until |C| - |S_best| samples in a row (each a sample
+        of S_best plus one correspondence from outside it) have not changed S_best. That sweep is what
+        finds the inliers off a plane or off a small region, and it costs |C| hypotheses. With this on,
+        it runs only while S_best looks degenerate (a dominant-plane test on the support, as DEGENSAC
+        @cite Chum2005DEGENSAC tests its samples): a homography maps at least 85% of its centres (within
+        twice the threshold) or all but fewer than eight, or 85% of them lie in a region under 0.3 of
+        the radius that holds 85% of C (BEEMReport::planarFraction, BEEMReport::supportSpread). An
+        S_best that is neither is confirmed by global exploration instead, until eq. (1)'s bound for
+        2-SIFT samples drawn by P_in (w = the share of the P_in mass that S_best holds), and the search
+        ends there (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a change
+        to Algorithm 1's stopping rule; false gives the paper's. Measured on the benchmark grid: the
+        same success in every cell, and 2-6x less time from N = 300 up (at N = 10000, 70% inliers, 1359
+        samples became 16); on the accuracy tests and the chessboard rig the same success. Default true. */
     CV_PROP_RW bool sweepIfDegenerate;
-    /** The share of |S| by which exploitation's support must grow to restart its count of I_LO
-        samples without improvement (at least one member); a smaller gain is kept without
-        restarting it. In Algorithm 1 every gain restarts the count (0 gives that rule). At large
+    /** @brief The share of |S| by which exploitation's support must grow to restart its count of I_LO
+        samples without improvement (at least one member).
+
+        A smaller gain is kept without restarting the count. In Algorithm 1 (and in LO-RANSAC
+        @cite Chum2003LORANSAC) every gain restarts the count (0 gives that rule). At large
         |S| most gains are a few correspondences at the threshold's edge: on aloe at 1/2 scale
         (|C| = 3170) the run grew 2761 -> 2785 -> 2795 -> 2799 in 18 inner samples, 10 of them
         after the last gain; with 0.01 it ends at the same support after 11. Below 100 members
         every gain restarts the count, as in the paper. Default 0.01. */
     CV_PROP_RW double exploitationRestartGain;
 
-    /** Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()). */
+    /** @brief Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()).
+        Not wrapped for Python. Default empty. */
     Ptr<beem::RatioPrior> ratioPrior;
-    /** P_om; empty means the shipped default (beem::OutlierSupportDistribution::createDefault()). */
+    /** @brief P_om; empty means the shipped default
+        (beem::OutlierSupportDistribution::createDefault()). Not wrapped for Python. Default empty. */
     Ptr<beem::OutlierSupportDistribution> outlierSupport;
 };
 
-/** @brief What findFundamentalMatBEEM did. */
+/** @brief What findFundamentalMatBEEM did: the counts of each state of the search, the prior fit,
+whether the support is degenerate, and each stage's time. */
 struct CV_EXPORTS_W_SIMPLE BEEMReport {
+    /** @brief An empty report: every count 0, priorScale 1, sampleKind SAMPLE_2SIFT, stopReason
+        STOP_NONE, modelFound false. */
     CV_WRAP BEEMReport();
+    /** @brief Why the search stopped (BEEMReport::stopReason). */
     enum StopReason {
         STOP_NONE = 0,            //!< the search did not run (too few usable correspondences)
         STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
@@ -152,6 +199,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         STOP_MAX_ITERATIONS = 3,  //!< BEEMParams::maxIterations samples were drawn
         STOP_NOT_DEGENERATE = 4   //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
     };
+    /** @brief The hypotheses the search drew (BEEMReport::sampleKind). */
     enum SampleKind {
         SAMPLE_2SIFT = 0,  //!< hypotheses from two SIFT correspondences (keypoints with size and angle)
         SAMPLE_POINTS = 1  //!< hypotheses from seven point correspondences (points only, or keypoints
@@ -172,38 +220,43 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW double modelQuality;         //!< P_q of the best model when the search stopped
     CV_PROP_RW int stopReason;              //!< a StopReason
     CV_PROP_RW bool modelFound;             //!< false when an empty Mat was returned
-    /** The largest share of S_best's centres (a random subset of up to 256) that one homography
-        maps within twice the threshold: near 1 when F rests on one plane and is not unique.
+    /** @brief The largest share of S_best's centres (a random subset of up to 256) that one
+        homography maps within twice the threshold: near 1 when F rests on one plane and is not
+        unique (the dominant-plane case of DEGENSAC @cite Chum2005DEGENSAC).
+
         Centres on one line in each view (within twice the threshold) count as mapped: no four of
         them determine a homography, but one maps them. */
     CV_PROP_RW double planarFraction;
-    /** The radius around their median that holds 85% of S_best's centres (view 1), over the same
-        radius for all of C: small when S_best sits in one region. */
+    /** @brief The radius around their median that holds 85% of S_best's centres (view 1), over the
+        same radius for all of C: small when S_best sits in one region. */
     CV_PROP_RW double supportSpread;
     //! planarFraction >= 0.85, fewer than 8 members off the plane, or supportSpread < 0.3: S_best
     //! alone may not determine F
     CV_PROP_RW bool degenerateSupport;
     // The time of each stage of the call, in milliseconds (cv::getTickCount).
-    CV_PROP_RW double priorTime;   //!< the inlier-rate fit and P_in of every correspondence
-    CV_PROP_RW double pointsTime;  //!< the four points of every keypoint
-    CV_PROP_RW double searchTime;  //!< the search of Algorithm 1, with the scorer's set-up
-    CV_PROP_RW double refineTime;  //!< the final rank-2 refit
-    /** Correspondences left out as copies of an earlier one (the same keypoints, location, size and
-        angle, in both images); the result is that of the input without them, and the mask gives
-        each copy the value of the correspondence it copies. */
+    CV_PROP_RW double priorTime;   //!< ms: the inlier-rate fit and P_in of every correspondence
+    CV_PROP_RW double pointsTime;  //!< ms: the four points of every keypoint
+    CV_PROP_RW double searchTime;  //!< ms: the search of Algorithm 1, with the scorer's set-up
+    CV_PROP_RW double refineTime;  //!< ms: the final rank-2 refit
+    /** @brief Correspondences left out as copies of an earlier one (the same keypoints, location,
+        size and angle, in both images).
+
+        The result is that of the input without them, and the mask gives each copy the value of the
+        correspondence it copies. */
     CV_PROP_RW int duplicates;
 };
 
-/** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
+/** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM @cite Goshen2008BEEM.
 
 @param keypoints1 keypoints of the first image; keypoints1[i] corresponds to keypoints2[i].
-       KeyPoint::pt, ::size (diameter, px) and ::angle (degrees) are used.
+       KeyPoint::pt, KeyPoint::size (diameter, px) and KeyPoint::angle (degrees) are used.
 @param keypoints2 keypoints of the second image, same length.
 @param ratios N distance ratios (nearest / second-nearest descriptor distance) in [0, 1], CV_32F or
        CV_64F. Correspondences above BEEMParams::ratioThreshold are not used.
 @param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model (centre point
-       within BEEMParams::threshold, Sampson distance), like cv::findFundamentalMat's.
-@param params the parameters.
+       within BEEMParams::threshold, Sampson distance), like cv::findFundamentalMat's. Default
+       noArray() (not written).
+@param params the parameters. Default BEEMParams() (every field at its default).
 @return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
         fewer than eight usable correspondences (the search does not run), or no model with support
         above chance (P_q below BEEMParams::confidence, or fewer than 8 inliers, the eight-point
@@ -214,7 +267,7 @@ Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinat
 negative size, an invalid BEEMParams field) throws cv::Exception naming the argument.
 Correspondences that repeat an earlier one (the same keypoints in both images) are left out, and
 the mask gives them their original's value (BEEMReport::duplicates). Every case, with what it gets:
-doc/bad-input.md. The function is reentrant: calls from several threads at once give the results
+@ref beem_bad_input. The function is reentrant: calls from several threads at once give the results
 of the same calls one after another.
 
 Keypoints without orientation or size: a correspondence whose keypoint (in either image) has
@@ -228,14 +281,34 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         OutputArray mask = noArray(),
                                         const BEEMParams& params = BEEMParams());
 
-/** @overload Also fills @p report. */
+/** @overload
+@brief Estimates the fundamental matrix from SIFT correspondences with BEEM, and reports what the
+search did.
+@param keypoints1 keypoints of the first image; keypoints1[i] corresponds to keypoints2[i].
+@param keypoints2 keypoints of the second image, same length.
+@param ratios N distance ratios in [0, 1], CV_32F or CV_64F.
+@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model; noArray() for none.
+@param params the parameters (BEEMParams() for the defaults).
+@param report output: the counts, the prior fit, the degeneracy measures and the stage times.
+@return F as the overload above returns it.
+*/
 CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         const std::vector<KeyPoint>& keypoints2, InputArray ratios,
                                         OutputArray mask, const BEEMParams& params,
                                         CV_OUT BEEMReport& report);
 
-/** @overload The shape of cv::findFundamentalMat(points1, points2, method, ransacReprojThreshold,
-confidence, maxIters, mask): the other parameters keep their defaults. */
+/** @overload
+@brief The shape of cv::findFundamentalMat(points1, points2, method, ransacReprojThreshold,
+confidence, maxIters, mask): the other parameters keep their defaults.
+@param keypoints1 keypoints of the first image; keypoints1[i] corresponds to keypoints2[i].
+@param keypoints2 keypoints of the second image, same length.
+@param ratios N distance ratios in [0, 1], CV_32F or CV_64F.
+@param threshold BEEMParams::threshold (px; findFundamentalMat's ransacReprojThreshold).
+@param confidence BEEMParams::confidence.
+@param maxIters BEEMParams::maxIterations.
+@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model. Default noArray().
+@return F as the first overload returns it.
+*/
 CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
                                         const std::vector<KeyPoint>& keypoints2, InputArray ratios,
                                         double threshold, double confidence, int maxIters,
@@ -244,18 +317,18 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
 /** @brief Estimates the fundamental matrix from point correspondences alone with BEEM's search.
 
 The search of the keypoint overload with point samples: global exploration draws seven
-correspondences by P_in (seven-point), local exploration at least six of S_best plus one from
-outside it, exploitation's inner samples at least seven; the stopping bound of eq. (1) is for
-seven-point samples (w^7). With BEEMParams::sweepIfDegenerate, S_best at P_q = 1 is confirmed by
-global samples whether it is degenerate or not (a local sample of six coplanar points and one
-other cannot leave the plane); the search ends after Algorithm 1's |C| - |S_best| samples without
-an update of S_best, or, for an S_best that is not degenerate, at eq. (1)'s bound if that comes
-first. Consistency is the centre test (Sampson distance
-under BEEMParams::threshold). The learned P_om (BEEMParams::outlierSupport) describes chance supports of
-2-SIFT hypotheses, not of seven-point ones, and is not used: a model is trusted (P_om = 1) only once
-its support beyond its seven sample members exceeds the rate BEEMParams::outlierSupportLimit but
-for a 1/1000 binomial chance (below that, P_om is the binomial CDF at that rate). The final refit
-has no four-point start. BEEMParams::pointOffset is not used.
+correspondences by P_in (the seven-point algorithm @cite Hartley2004MVG), local exploration at least
+six of S_best plus one from outside it, exploitation's inner samples at least seven; the stopping
+bound of eq. (1) is for seven-point samples (w^7). With BEEMParams::sweepIfDegenerate, S_best at P_q
+= 1 is confirmed by global samples whether it is degenerate or not (a local sample of six coplanar
+points and one other cannot leave the plane); the search ends after Algorithm 1's |C| - |S_best|
+samples without an update of S_best, or, for an S_best that is not degenerate, at eq. (1)'s bound if
+that comes first. Consistency is the centre test (Sampson distance under BEEMParams::threshold). The
+learned P_om (BEEMParams::outlierSupport) describes chance supports of 2-SIFT hypotheses, not of
+seven-point ones, and is not used: a model is trusted (P_om = 1) only once its support beyond its
+seven sample members exceeds the rate BEEMParams::outlierSupportLimit but for a 1/1000 binomial
+chance (below that, P_om is the binomial CDF at that rate). The final refit has no four-point start.
+BEEMParams::pointOffset is not used.
 
 @param points1 N points of the first image: N x 2 or N x 1 2-channel (or 1 x N 2-channel) CV_32F or
        CV_64F, or std::vector<Point2f> / std::vector<Point2d>, as for cv::findFundamentalMat.
@@ -263,8 +336,10 @@ has no four-point start. BEEMParams::pointOffset is not used.
 @param ratios optional N distance ratios as in the keypoint overload (the prior, and
        BEEMParams::ratioThreshold applies). noArray() means no prior: every correspondence is used and
        equally likely an inlier (BEEMReport::estimatedInlierRate = -1).
-@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model.
-@param params the parameters.
+@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model. Default noArray()
+       (not written).
+@param params the parameters. Default BEEMParams(); BEEMParams::pointOffset and
+       BEEMParams::outlierSupport are not used.
 @return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
         fewer than seven usable correspondences or no model with support above chance.
 
@@ -275,20 +350,49 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, 
                                         OutputArray mask = noArray(),
                                         const BEEMParams& params = BEEMParams());
 
-/** @overload Also fills @p report (BEEMReport::sampleKind = SAMPLE_POINTS). */
+/** @overload
+@brief Estimates F from point correspondences alone, and reports what the search did
+(BEEMReport::sampleKind = SAMPLE_POINTS).
+@param points1 N points of the first image (N x 2, N x 1 2-channel, or a vector of points).
+@param points2 the N corresponding points of the second image, same layout.
+@param ratios optional N distance ratios; noArray() for no prior.
+@param mask optional N x 1 CV_8U output, 1 for the inliers of the returned model; noArray() for none.
+@param params the parameters (BEEMParams() for the defaults).
+@param report output: the counts, the prior fit, the degeneracy measures and the stage times.
+@return F as the points-only overload above returns it.
+*/
 CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
                                         OutputArray mask, const BEEMParams& params,
                                         CV_OUT BEEMReport& report);
 
-/** @overload For cv::Mat (and cv::Mat_) points, which also convert to std::vector<KeyPoint> (through
-Mat's conversion operator) and would make the call ambiguous; forwards to the InputArray overload. */
+/** @overload
+@brief For cv::Mat (and cv::Mat_) points, which also convert to std::vector<KeyPoint> (through
+Mat's conversion operator) and would make the call ambiguous; forwards to the InputArray overload.
+@tparam M cv::Mat or a class derived from it (cv::Mat_).
+@param points1 N points of the first image, N x 2 or N x 1 2-channel, CV_32F or CV_64F.
+@param points2 the N corresponding points of the second image, same layout.
+@param ratios optional N distance ratios; noArray() for no prior.
+@param mask optional N x 1 CV_8U output, 1 for the inliers. Default noArray() (not written).
+@param params the parameters. Default BEEMParams().
+@return F as the points-only overload returns it.
+*/
 template <typename M, typename = typename std::enable_if<std::is_base_of<Mat, M>::value>::type>
 inline Mat findFundamentalMatBEEM(const M& points1, const M& points2, InputArray ratios,
                                   OutputArray mask = noArray(), const BEEMParams& params = BEEMParams()) {
     return findFundamentalMatBEEM(_InputArray(points1), _InputArray(points2), ratios, mask, params);
 }
 
-/** @overload For cv::Mat (and cv::Mat_) points; also fills @p report. */
+/** @overload
+@brief For cv::Mat (and cv::Mat_) points; also fills @p report.
+@tparam M cv::Mat or a class derived from it (cv::Mat_).
+@param points1 N points of the first image, N x 2 or N x 1 2-channel, CV_32F or CV_64F.
+@param points2 the N corresponding points of the second image, same layout.
+@param ratios optional N distance ratios; noArray() for no prior.
+@param mask optional N x 1 CV_8U output, 1 for the inliers; noArray() for none.
+@param params the parameters (BEEMParams() for the defaults).
+@param report output: what the search did.
+@return F as the points-only overload returns it.
+*/
 template <typename M, typename = typename std::enable_if<std::is_base_of<Mat, M>::value>::type>
 inline Mat findFundamentalMatBEEM(const M& points1, const M& points2, InputArray ratios, OutputArray mask,
                                   const BEEMParams& params, BEEMReport& report) {

@@ -11,7 +11,8 @@ namespace beem {
 //! @addtogroup beem
 //! @{
 
-/** @brief knnMatch(k >= 2) output to BEEM's inputs.
+/** @brief knnMatch(k >= 2) output to BEEM's inputs: two keypoint lists and Lowe's ratio
+@cite Lowe2004SIFT of each match.
 
 Entry i of the outputs is query keypoint knnMatches[q][0].queryIdx <-> train keypoint
 knnMatches[q][0].trainIdx, with ratio distance0 / distance1; matches[i] is that DMatch, so the mask
@@ -28,6 +29,9 @@ skipped (LSH, or a train set of one descriptor, can return them).
        identical neighbours tell nothing apart).
 @param matches knnMatches[q][0] of each kept list.
 
+Every output may be empty (no list with two neighbours); the outputs are written only when the call
+succeeds, and may be the same vectors as the inputs.
+
 A queryIdx or trainIdx outside its keypoints, or a negative, NaN or unsorted pair of distances,
 throws cv::Exception naming the list.
 */
@@ -40,34 +44,39 @@ CV_EXPORTS_W void fromKnnMatches(const std::vector<KeyPoint>& queryKeypoints,
 
 /** @brief Parameters of ratioMatch; every field says its default.
 
-On 5000 x 5000 descriptors of the aloe pair the defaults keep 96% (SIFT) and 97% (ORB) of the
-matches that exact 2-NN search accepts at ratio 0.8, SIFT about 11x faster than cv::BFMatcher. On
-pairs with a strong viewpoint change they keep fewer (82-86% on graf1/graf3); more trees and checks
-(SIFT) or a probe level of 2 (binary) keep more, at a cost in time. doc/matching.md has the measurements. */
+The index is cv::flann's (FLANN @cite Muja2009FLANN): randomized kd-trees for float descriptors,
+LSH for binary ones. On 5000 x 5000 descriptors of the aloe pair the defaults keep 96% (SIFT) and
+97% (ORB) of the matches that exact 2-NN search accepts at ratio 0.8, SIFT about 11x faster than
+cv::BFMatcher. On pairs with a strong viewpoint change they keep fewer (82-86% on graf1/graf3);
+more trees and checks (SIFT) or a probe level of 2 (binary) keep more, at a cost in time.
+@ref beem_matching has the measurements. */
 struct CV_EXPORTS_W_SIMPLE RatioMatcherParams {
+    /** @brief Every field at its default. */
     CV_WRAP RatioMatcherParams();
 
-    /** Randomized kd-trees searched together, for float descriptors (SIFT). Default 1. */
+    /** @brief Randomized kd-trees searched together, for float descriptors (SIFT). Default 1. */
     CV_PROP_RW int trees;
-    /** Leaves of the kd-trees visited per query, for float descriptors: more find the true nearest
-        neighbours more often, and cost time. Default 28. */
+    /** @brief Leaves of the kd-trees visited per query, for float descriptors: more find the true
+        nearest neighbours more often, and cost time. Default 28. */
     CV_PROP_RW int checks;
-    /** Hash tables of the LSH index, for binary descriptors (ORB, AKAZE, BRISK). Default 8. */
+    /** @brief Hash tables of the LSH index, for binary descriptors (ORB, AKAZE, BRISK). Default 8. */
     CV_PROP_RW int lshTables;
-    /** Bits of each LSH key. Default 16. */
+    /** @brief Bits of each LSH key. Default 16. */
     CV_PROP_RW int lshKeySize;
-    /** Neighbouring buckets probed: keys within this Hamming distance of the query's. Default 1. */
+    /** @brief Neighbouring buckets probed: keys within this Hamming distance of the query's.
+        Default 1. */
     CV_PROP_RW int lshMultiProbeLevel;
-    /** Seed of the random trees and hash functions: the same descriptors give the same matches.
-        cv::theRNG() of the calling thread is used for them and left as it was. Default 0. */
+    /** @brief Seed of the random trees and hash functions: the same descriptors give the same
+        matches. cv::theRNG() of the calling thread is used for them and left as it was. Default 0. */
     CV_PROP_RW int randomSeed;
 };
 
-/** @brief Approximate 2-NN matching with Lowe's ratio, as input for findFundamentalMatBEEM.
+/** @brief Approximate 2-NN matching with Lowe's ratio @cite Lowe2004SIFT, as input for
+findFundamentalMatBEEM.
 
 Each query descriptor is matched with its nearest train descriptor, approximately: float
 descriptors (CV_32F, e.g. SIFT) by randomized kd-trees with L2 distance, binary ones (CV_8U, e.g.
-ORB, AKAZE, BRISK) by LSH with Hamming distance (cv::flann). The outputs are those of
+ORB, AKAZE, BRISK) by LSH with Hamming distance (cv::flann @cite Muja2009FLANN). The outputs are those of
 fromKnnMatches for the two nearest neighbours found; no ratio threshold is applied (the estimator
 does that). The search runs on cv::getNumThreads() threads; the result does not depend on them.
 
@@ -79,7 +88,8 @@ does that). The search runs on cv::getNumThreads() threads; the result does not 
 @param keypoints2 see fromKnnMatches.
 @param ratios see fromKnnMatches (distances as cv::BFMatcher reports them: L2, or Hamming bits).
 @param matches see fromKnnMatches: queryIdx, trainIdx and distance of each nearest neighbour.
-@param params index and search parameters.
+@param params index and search parameters. Default RatioMatcherParams() (one kd-tree, 28 checks;
+       LSH with 8 tables, 16-bit keys, probe level 1).
 
 With fewer than two train descriptors no ratio exists and the outputs are empty. Keypoints and
 descriptors of different counts, or descriptors of another type or of different widths, throw

@@ -10,45 +10,68 @@ namespace beem {
 //! @addtogroup beem_prior
 //! @{
 
-/** @brief Result of fitting the inlier rate alpha of a mixture of ratio distributions. */
+/** @brief Result of fitting the inlier rate alpha of a mixture of ratio distributions
+(RatioPrior::fitInlierRate, RatioPrior::fitInlierRateEM). */
 struct CV_EXPORTS InlierRateFit {
     double alpha = 0;     //!< alpha-hat, in [0, 1]
     double scale = 1;     //!< scale c of the inlier ratios (r = c * r_learned); 1 = as learned
     double residual = 0;  //!< RMS residual of the N_R CDF equations
 };
 
-/** @brief Inlier and outlier distance-ratio distributions (Section III of the paper).
+/** @brief Inlier and outlier distance-ratio distributions (Section III of @cite Goshen2008BEEM).
 
 Holds the two samples S_in and S_out of distance ratios, estimates f_in and f_out by Gaussian kernel
-density estimation (Silverman's bandwidth, reflected at 0 and 1), fits the inlier rate of a set of
-ratios by least squares on the empirical CDFs, and turns ratios into inlier probabilities with
-Bayes' rule (eq. 2). The samples are swappable: learn them from your own labelled image pairs
-(samples/beem_learn_prior) and load them with load().
+density estimation (Silverman's bandwidth @cite Silverman1986Density, reflected at 0 and 1), fits
+the inlier rate of a set of ratios (by least squares on the empirical CDFs as the paper does, or by
+maximum likelihood), and turns ratios into inlier probabilities with Bayes' rule (eq. 2). The
+samples are swappable: learn them from your own labelled image pairs (samples/beem_learn_prior) and
+load them with load(); @ref beem_priors describes the shipped ones.
 */
 class CV_EXPORTS RatioPrior {
 public:
-    /** @param inlierRatios S_in, ratios of known inliers in [0, 1] (at least 10)
+    /** @brief Builds the densities from two labelled samples.
+        @param inlierRatios S_in, ratios of known inliers in [0, 1] (at least 10)
         @param outlierRatios S_out, ratios of known outliers in [0, 1] (at least 10) */
     RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
 
-    /** The samples shipped with the module, learned from the real image pairs of opencv-doc
-        (one shared instance). */
+    /** @brief The samples shipped with the module, learned from the training images of Debian's
+        opencv-doc (@ref beem_priors).
+        @return one shared instance. */
     static Ptr<RatioPrior> createDefault();
-    /** Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file. */
+    /** @brief Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file.
+        @param filename a file that save() wrote (YAML, XML or JSON, by extension).
+        @return the prior; throws cv::Exception when the file cannot be opened, a node is missing or a
+            sample is invalid. */
     static Ptr<RatioPrior> load(const String& filename);
+    /** @brief Writes both samples to a FileStorage file that load() reads.
+        @param filename the file (YAML, XML or JSON, by extension). */
     void save(const String& filename) const;
+    /** @brief Writes `inlier_ratios` and `outlier_ratios` to an open FileStorage.
+        @param fs the storage, open for writing. */
     void write(FileStorage& fs) const;
 
+    /** @brief S_in, sorted. @return the inlier ratios the prior was built from. */
     const std::vector<float>& inlierSamples() const { return inliers_; }
+    /** @brief S_out, sorted. @return the outlier ratios the prior was built from. */
     const std::vector<float>& outlierSamples() const { return outliers_; }
 
-    /** f_in(r / scale) / scale: the KDE of S_in, stretched by @p scale. */
+    /** @brief f_in(r / scale) / scale: the KDE of S_in, stretched by @p scale.
+        @param r a ratio.
+        @param scale the stretch s of the inlier ratios. Default 1 (as learned).
+        @return the density at r. */
     double inlierDensity(double r, double scale = 1) const;
-    /** f_out(r): the KDE of S_out. */
+    /** @brief f_out(r): the KDE of S_out.
+        @param r a ratio.
+        @return the density at r. */
     double outlierDensity(double r) const;
-    /** Empirical CDF of S_in at r / scale. */
+    /** @brief Empirical CDF of S_in at r / scale.
+        @param r a ratio.
+        @param scale the stretch s of the inlier ratios. Default 1 (as learned).
+        @return the share of S_in at or below r / scale. */
     double inlierCdf(double r, double scale = 1) const;
-    /** Empirical CDF of S_out at r. */
+    /** @brief Empirical CDF of S_out at r.
+        @param r a ratio.
+        @return the share of S_out at or below r. */
     double outlierCdf(double r) const;
 
     /** @brief Fits alpha by least squares on N_R CDF equations
@@ -58,6 +81,10 @@ public:
     With @p adaptScale, a scale of the inlier ratios is fitted too, and kept when it explains the
     data clearly better than the learned densities (a blurred or noisy pair, another detector).
     @param ratios the ratios of the correspondences used (those above ratioThreshold are ignored)
+    @param ratioThreshold r_thresh (BEEMParams::ratioThreshold, default 0.8)
+    @param cdfPoints N_R (BEEMParams::cdfPoints, default 20)
+    @param adaptScale also fit the stretch of the inlier ratios (BEEMParams::adaptPrior, default true)
+    @return alpha-hat, the stretch and the RMS residual of the CDF equations
     */
     InlierRateFit fitInlierRate(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                 bool adaptScale) const;
@@ -71,19 +98,35 @@ public:
     maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the ratios
     binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the
     N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so that both fits report the
-    same measure. Of a pair that follows neither density (a blurred or textureless pair) this is less biased
-    than the least-squares fit: doc/priors.md has the errors of both. */
+    same measure. Of a pair that follows neither density (a blurred or textureless pair) this is less
+    biased than the least-squares fit: @ref beem_priors has the errors of both.
+    @param ratios the ratios of the correspondences used (those above ratioThreshold are ignored)
+    @param ratioThreshold r_thresh (BEEMParams::ratioThreshold, default 0.8)
+    @param cdfPoints N_R of the reported residual (BEEMParams::cdfPoints, default 20)
+    @param adaptScale free stretch s over [0.7, 2.5] (BEEMParams::adaptPrior, default true); else s = 1
+    @return alpha-hat, the stretch and the RMS residual of the CDF equations */
     InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                   bool adaptScale) const;
 
-    /** The image files (of Debian's opencv-doc) that the default priors were learned from. */
+    /** @brief The image files (of Debian's opencv-doc) that the default priors were learned from.
+        @return their file names, as the shipped data records them. */
     static std::vector<String> defaultTrainingImages();
 
-    /** P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold and
-        both densities conditioned on that. */
+    /** @brief P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold
+        and both densities conditioned on that.
+        @param r a ratio.
+        @param alpha the inlier rate.
+        @param scale the stretch s of the inlier ratios. Default 1 (as learned).
+        @param ratioThreshold r_thresh. Default 1 (no conditioning).
+        @return the probability that a match of ratio r is an inlier. */
     double inlierProbability(double r, double alpha, double scale = 1, double ratioThreshold = 1) const;
-    /** inlierProbability of every ratio at once: the conditioning on r <= @p ratioThreshold is
-        computed once for all of them. */
+    /** @brief inlierProbability of every ratio at once: the conditioning on r <= @p ratioThreshold is
+        computed once for all of them.
+        @param ratios the ratios.
+        @param alpha the inlier rate.
+        @param scale the stretch s of the inlier ratios (1: as learned).
+        @param ratioThreshold r_thresh.
+        @return P_in of each ratio, in order. */
     std::vector<double> inlierProbabilities(const std::vector<float>& ratios, double alpha, double scale,
                                             double ratioThreshold) const;
 
@@ -99,7 +142,8 @@ private:
     std::vector<int> inlierCells_, outlierCells_;
 };
 
-/** @brief P_om: the distribution of the support of outlier models (Section V).
+/** @brief P_om: the distribution of the support of outlier models (Section V of
+@cite Goshen2008BEEM).
 
 Holds samples of the fraction of correspondences that support a 2-SIFT-NSC model fitted to two
 wrong matches, beyond the two sampled correspondences themselves (they support their own model by
@@ -108,25 +152,45 @@ sample placed at the support limit, so P_om reaches 1 only at the limit or beyon
 */
 class CV_EXPORTS OutlierSupportDistribution {
 public:
+    /** @brief Builds the distribution from recorded support fractions.
+        @param supportFractions chance-support fractions of outlier models, in [0, 1]. */
     explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
+    /** @brief The fractions shipped with the module, learned on unrelated training pairs
+        (@ref beem_priors) at a threshold of 1.5 px.
+        @return one shared instance. */
     static Ptr<OutlierSupportDistribution> createDefault();
-    /** Reads `outlier_support_fractions` from a FileStorage file. */
+    /** @brief Reads `outlier_support_fractions` from a FileStorage file.
+        @param filename a file that save() wrote (YAML, XML or JSON, by extension).
+        @return the distribution; throws cv::Exception when the file cannot be opened or the node is
+            missing or invalid. */
     static Ptr<OutlierSupportDistribution> load(const String& filename);
+    /** @brief Writes the fractions to a FileStorage file that load() reads.
+        @param filename the file (YAML, XML or JSON, by extension). */
     void save(const String& filename) const;
+    /** @brief Writes `outlier_support_fractions` to an open FileStorage.
+        @param fs the storage, open for writing. */
     void write(FileStorage& fs) const;
+    /** @brief The recorded fractions, sorted. @return the samples. */
     const std::vector<float>& samples() const { return samples_; }
 
-    /** P_om(fraction): probability that an outlier model has at most this fraction of chance
-        supporters; 1 at and above @p supportLimit. The large-|C| form: see supportCdf(). */
+    /** @brief P_om(fraction): probability that an outlier model has at most this fraction of chance
+        supporters; 1 at and above @p supportLimit. The large-|C| form: see supportCdf().
+        @param fraction a support fraction.
+        @param supportLimit where P_om reaches 1 (BEEMParams::outlierSupportLimit, default 0.035).
+        @return the empirical CDF, with one extra sample at @p supportLimit. */
     double cdf(double fraction, double supportLimit) const;
 
-    /** P_om for a finite set: the probability that an outlier model has at most @p supporters chance
+    /** @brief P_om for a finite set: the probability that an outlier model has at most @p supporters chance
         supporters among @p candidates correspondences. The learned fractions are taken as the
         rates of outlier models (with the one extra at @p supportLimit), and the count of a model
         of rate f is Binomial(candidates, f): for thousands of candidates this is cdf() of the
         fraction, for tens it is not, as two chance supporters out of 50 already pass a limit of
         0.035. It is 1 when even a model at the limit rate would have more supporters with
-        probability below 1/1000, the finite-set form of the paper's "beyond the limit". */
+        probability below 1/1000, the finite-set form of the paper's "beyond the limit".
+        @param supporters a count of chance supporters.
+        @param candidates the correspondences they are counted among.
+        @param supportLimit the rate where P_om reaches 1 (BEEMParams::outlierSupportLimit).
+        @return P_om, in [0, 1]. */
     double supportCdf(int supporters, int candidates, double supportLimit) const;
 
 private:
@@ -145,33 +209,49 @@ model has fewer chance supporters than the best model (N_best - 2 beyond its sam
 @param numCorrespondences N = |C|
 @param iterations I, exploration samples drawn so far
 @param supportLimit where P_om reaches 1 (BEEMParams::outlierSupportLimit)
+@return P_q, in [0, 1].
 */
 CV_EXPORTS double modelQuality(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
                                int iterations, double supportLimit);
 
 /** @brief P_om(N_best), the factor of modelQuality that does not change with I (0 when the best
-model has no support beyond its sample). A search computes it again only when N_best changes. */
+model has no support beyond its sample). A search computes it again only when N_best changes.
+@param pom P_om
+@param bestSupport N_best, support of the best model
+@param numCorrespondences N = |C|
+@param supportLimit where P_om reaches 1 (BEEMParams::outlierSupportLimit)
+@return P_om(N_best), in [0, 1]. */
 CV_EXPORTS double bestModelPom(const OutlierSupportDistribution& pom, int bestSupport, int numCorrespondences,
                                double supportLimit);
 
-/** @brief P_q = bestModelPom^I: 1 when P_om is 1, whatever I. */
+/** @brief P_q = bestModelPom^I: 1 when P_om is 1, whatever I.
+@param bestModelPom P_om(N_best), from bestModelPom()
+@param iterations I, exploration samples drawn so far
+@return P_q, in [0, 1]. */
 CV_EXPORTS double modelQuality(double bestModelPom, int iterations);
 
-/** @brief The stopping rule of Section VI.
+/** @brief The stopping rule of Section VI of @cite Goshen2008BEEM.
 
 The search ends once, in the last |C| - |S_best| exploration samples, S_best was not updated and P_q
 was 1. Feed it one exploration sample at a time.
 */
 class CV_EXPORTS BEEMTermination {
 public:
+    /** @brief A rule for a search over @p numCorrespondences correspondences, no sample recorded.
+        @param numCorrespondences |C|. */
     explicit BEEMTermination(int numCorrespondences) : n_(numCorrespondences) {}
-    /** Records one exploration sample, after which S_best has @p bestSupport members and P_q is
+    /** @brief Records one exploration sample, after which S_best has @p bestSupport members and P_q is
         @p modelQuality; @p bestUpdated tells whether that sample (or the exploitation it led to)
-        updated S_best. */
+        updated S_best.
+        @param bestUpdated whether S_best changed with this sample.
+        @param modelQuality P_q after the sample.
+        @param bestSupport |S_best| after the sample. */
     void update(bool bestUpdated, double modelQuality, int bestSupport);
-    /** Whether the criterion is met. */
+    /** @brief Whether the criterion is met.
+        @return true once |C| - |S_best| samples in a row at P_q = 1 left S_best unchanged. */
     bool done() const { return stable_ > 0 && stable_ >= n_ - best_; }
-    /** Samples in a row without an update of S_best at P_q = 1. */
+    /** @brief Samples in a row without an update of S_best at P_q = 1.
+        @return the count. */
     int stableSamples() const { return stable_; }
 
 private:
