@@ -89,6 +89,7 @@ if(BEEM_TESTS_ENABLED)
 endif()
 
 include(cmake/BeemInstall.cmake)
+include(cmake/BeemDoc.cmake)  # the `doc` target (Doxygen)
 if(BEEM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

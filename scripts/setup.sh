@@ -4,7 +4,7 @@
 # everything in place and downloads nothing.
 #
 # Installs: the compiler tool chain (and clang with its sanitizer and libFuzzer runtimes), CMake,
-# Ninja, OpenCV 4.6, Eigen 3; unpacks Debian's OpenCV source (for the ts test/perf harness, which
+# Ninja, OpenCV 4.6, Eigen 3, Doxygen (with bibtex); unpacks Debian's OpenCV source (for the ts test/perf harness, which
 # Debian does not package) and the real sample images of Debian's opencv-doc package into the beem
 # cache folder.
 #
@@ -16,7 +16,8 @@ src_dir=$cache_dir/opencv-source
 data_dir=$cache_dir/data
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev
           clang-format xz-utils
-          clang libclang-rt-14-dev)  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+          clang libclang-rt-14-dev  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+          doxygen texlive-binaries)  # the doc target: Doxygen, and bibtex for its @cite
 # The images of the tests (modules/beem/doc/priors.md, "test images")...
 data_files=(aloeL.jpg aloeR.jpg aloeGT.png graf1.png graf3.png H1to3p.xml box.png box_in_scene.png)
 for i in 01 02 03 04 05 06 07 08 09 11 12 13 14; do data_files+=("left$i.jpg" "right$i.jpg"); done
