@@ -108,6 +108,8 @@ void differences(const Matches& m) {
     const std::vector<Point2f> shorter(q2.begin(), q2.end() - 1);
     attempt("points2 one shorter", "FM_RANSAC",
             [&] { return findFundamentalMat(q1, shorter, FM_RANSAC, 1.5, 0.99, 10000); });
+    attempt("points2 one shorter", "USAC_DEFAULT",
+            [&] { return findFundamentalMat(q1, shorter, USAC_DEFAULT, 1.5, 0.99, 10000); });
     attempt("points2 one shorter", "BEEM", [&] { return findFundamentalMatBEEM(q1, shorter, noArray()); });
     const std::vector<Point2f> seven1(q1.begin(), q1.begin() + 7), seven2(q2.begin(), q2.begin() + 7);
     attempt("7 correspondences", "FM_RANSAC",

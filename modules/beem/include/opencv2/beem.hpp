@@ -21,12 +21,13 @@ where the USAC estimators of cv::findFundamentalMat @cite Raguram2013USAC fail: 
 (10-30%) and most of them on a plane or in one small region.
 
 Like PROSAC @cite Chum2005PROSAC, BEEM lets the quality of a match guide the sampling, but it draws
-by an inlier probability learned from the ratio rather than in the ratio's order. Two changes to
-the paper's Algorithm 1 are on by default and can be turned off: the final sweep runs only when the
-best support looks degenerate (a homography test on the support, in the spirit of DEGENSAC
-@cite Chum2005DEGENSAC; BEEMParams::sweepIfDegenerate), and hypotheses after the best model is
-certain are screened by a sequential probability ratio test @cite Matas2005SPRT
-(BEEMParams::screenLocalHypotheses).
+by an inlier probability learned from the ratio rather than in the ratio's order. This
+implementation changes the paper's Algorithm 1 in a few places, each on by default and each with a
+switch back to the paper's rule, among them: the final sweep runs only when the best support looks
+degenerate (a homography test on the support, in the spirit of DEGENSAC @cite Chum2005DEGENSAC;
+BEEMParams::sweepIfDegenerate), hypotheses after the best model is certain are screened by a
+sequential probability ratio test @cite Matas2005SPRT (BEEMParams::screenLocalHypotheses), and
+exploitation runs once per support set (BEEMParams::exploitSetsOnce).
 
 The entry point is cv::findFundamentalMatBEEM, with cv::BEEMParams and cv::BEEMReport; its inputs
 come from cv::beem::ratioMatch (descriptors) or cv::beem::fromKnnMatches (the output of
@@ -61,8 +62,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 
     /** @brief Sampson distance (px) @cite Hartley2004MVG under which a keypoint's centre point is
         consistent with a model.
-        The three other points of a keypoint use `threshold * sqrt(s * s')`, s = KeyPoint::size/2.
-        Default 1.5. */
+
+        The three other points of a keypoint use `threshold * sqrt(s1 * s2)`, s1 and s2 half the
+        KeyPoint::size of its two keypoints. Default 1.5. */
     CV_PROP_RW double threshold;
     /** @brief Confidence: a model is returned only when the probability P_q that it is not an
         outlier model reaches it.
