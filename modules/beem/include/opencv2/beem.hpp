@@ -248,7 +248,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int duplicates;
 };
 
-/** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM @cite Goshen2008BEEM.
+/** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
+
+The method of Goshen and Shimshoni @cite Goshen2008BEEM, with the changes that BEEMParams lists.
 
 @param keypoints1 keypoints of the first image; keypoints1[i] corresponds to keypoints2[i].
        KeyPoint::pt, KeyPoint::size (diameter, px) and KeyPoint::angle (degrees) are used.

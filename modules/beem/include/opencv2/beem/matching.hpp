@@ -71,8 +71,9 @@ struct CV_EXPORTS_W_SIMPLE RatioMatcherParams {
     CV_PROP_RW int randomSeed;
 };
 
-/** @brief Approximate 2-NN matching with Lowe's ratio @cite Lowe2004SIFT, as input for
-findFundamentalMatBEEM.
+/** @brief Approximate 2-NN matching with Lowe's ratio, as input for findFundamentalMatBEEM.
+
+The ratio is Lowe's (nearest over second-nearest descriptor distance) @cite Lowe2004SIFT.
 
 Each query descriptor is matched with its nearest train descriptor, approximately: float
 descriptors (CV_32F, e.g. SIFT) by randomized kd-trees with L2 distance, binary ones (CV_8U, e.g.
