@@ -1,9 +1,9 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
-// The training sets of the search's constants (train and test apart:
-// modules/beem/doc/priors.md). The scene kinds and ranges of the accuracy table's synthetic sets, plus two at N = 100, on scene seeds from
-// 100000 up, which no test, perf test or benchmark uses. Prints BEEM's success and median time per
-// set with the default BEEMParams:
+// The training sets of the search's constants (train and test apart: modules/beem/doc/priors.md).
+// The scene kinds and ranges of the accuracy table's synthetic sets, plus two at N = 100, on scene
+// seeds from 100000 up, which no test, perf test or benchmark uses. Prints BEEM's success and
+// median time per set with the default BEEMParams:
 //
 //   build/samples/beem_search_training
 //
