@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "opencv2/beem/matching.hpp"
+#include "opencv2/beem/prior.hpp"
 
 /**
 @defgroup beem Balanced Exploration and Exploitation Model search (BEEM)
@@ -115,11 +116,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** @brief Fit alpha by maximum likelihood of the two-component mixture of ratios instead of the
         paper's least squares.
 
-        The outlier density
-        fixed, the inlier density stretched over [0.7, 2.5] with adaptPrior;
-        beem::RatioPrior::fitInlierRateEM) instead of the least squares on cdfPoints CDF
-        equations (beem::RatioPrior::fitInlierRate). Chosen on the prior's training warps, each
-        image left out of the prior it is fitted with (@ref beem_priors): mean |alpha-hat - alpha|
+        The outlier density fixed, the inlier density stretched over the prior's
+        inlierStretchRange() with adaptPrior (beem::RatioPrior::fitInlierRateEM), instead of the least
+        squares on cdfPoints CDF equations (beem::RatioPrior::fitInlierRate). Chosen on the SIFT
+        prior's training warps, each image left out of the prior it is fitted with (@ref beem_priors):
+        mean |alpha-hat - alpha|
         0.035 against 0.040 on sharp warps, 0.060 against 0.062 degraded, 0.23 against 0.36 tilted
         by 37-63 degrees, 0.11 against 0.15 tilted and degraded. Default true. */
     CV_PROP_RW bool inlierRateByLikelihood;
@@ -179,11 +180,26 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         every gain restarts the count, as in the paper. Default 0.01. */
     CV_PROP_RW double exploitationRestartGain;
 
-    /** @brief Ratio densities; empty means the shipped default (beem::RatioPrior::createDefault()).
-        Not wrapped for Python. Default empty. */
+    /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
+        beem::DETECTOR_SIFT, DETECTOR_ORB or DETECTOR_AKAZE), whose shipped priors are used where
+        ratioPrior or outlierSupport is empty.
+
+        The ratios of binary descriptors (Hamming distance) are distributed otherwise than SIFT's,
+        and their keypoints' chance supports too: @ref beem_priors_per_detector has both, and what a
+        mismatched prior costs. Default beem::DETECTOR_SIFT. */
+    CV_PROP_RW int detector;
+
+    /** @brief Ratio densities; empty (the default) means the shipped prior of `detector`
+        (beem::RatioPrior::createDefault(detector)).
+
+        beem::RatioPrior::load reads one that samples/beem_learn_prior learned
+        (@ref beem_priors_calibration). Default empty. */
     Ptr<beem::RatioPrior> ratioPrior;
-    /** @brief P_om; empty means the shipped default
-        (beem::OutlierSupportDistribution::createDefault()). Not wrapped for Python. Default empty. */
+    /** @brief P_om; empty (the default) means the shipped distribution of `detector`
+        (beem::OutlierSupportDistribution::createDefault(detector)).
+
+        beem::OutlierSupportDistribution::load reads it from the same file as the ratio densities.
+        Default empty. */
     Ptr<beem::OutlierSupportDistribution> outlierSupport;
 };
 

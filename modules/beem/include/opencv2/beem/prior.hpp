@@ -10,6 +10,27 @@ namespace beem {
 //! @addtogroup beem_prior
 //! @{
 
+/** @brief The detectors (and descriptors) whose priors the module ships.
+
+They were learned with the module's own matchers from the training images of @ref beem_priors. The
+prior of a detector describes its ratios and the chance supports of its keypoints: Hamming ratios of
+binary descriptors are distributed otherwise than SIFT's L2 ratios. createPriorFeatures()
+(opencv2/beem/matching.hpp) makes each detector with the settings it was learned with. */
+enum PriorDetector {
+    DETECTOR_SIFT = 0,  //!< cv::SIFT::create(), matched by matchDescriptors (FLANN kd-trees, L2)
+    DETECTOR_ORB = 1,   //!< cv::ORB::create(5000), matched by ratioMatch (LSH, Hamming)
+    DETECTOR_AKAZE = 2  //!< cv::AKAZE::create(), matched by ratioMatch (LSH, Hamming)
+};
+
+/** @brief The name of a PriorDetector.
+    @param detector a PriorDetector.
+    @return "SIFT", "ORB" or "AKAZE"; throws cv::Exception for any other value. */
+CV_EXPORTS String priorDetectorName(int detector);
+/** @brief The PriorDetector of a name.
+    @param name a name as priorDetectorName writes it, in any case.
+    @return the PriorDetector, or -1 for an unknown name. */
+CV_EXPORTS int priorDetectorFromName(const String& name);
+
 /** @brief Result of fitting the inlier rate alpha of a mixture of ratio distributions
 (RatioPrior::fitInlierRate, RatioPrior::fitInlierRateEM). */
 struct CV_EXPORTS InlierRateFit {
@@ -34,21 +55,34 @@ public:
         @param outlierRatios S_out, ratios of known outliers in [0, 1] (at least 10) */
     RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
 
-    /** @brief The samples shipped with the module, learned from the training images of Debian's
-        opencv-doc (@ref beem_priors).
-        @return one shared instance. */
-    static Ptr<RatioPrior> createDefault();
+    /** @brief The samples shipped with the module for @p detector, learned from the training images
+        of Debian's opencv-doc (@ref beem_priors).
+        @param detector a PriorDetector. Default DETECTOR_SIFT.
+        @return one shared instance per detector. */
+    static Ptr<RatioPrior> createDefault(int detector = DETECTOR_SIFT);
     /** @brief Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file.
-        @param filename a file that save() wrote (YAML, XML or JSON, by extension).
+        @param filename a file that save() or samples/beem_learn_prior wrote (YAML, JSON or XML, by
+            extension); other nodes, such as P_om's, are ignored.
         @return the prior; throws cv::Exception when the file cannot be opened, a node is missing or a
             sample is invalid. */
     static Ptr<RatioPrior> load(const String& filename);
     /** @brief Writes both samples to a FileStorage file that load() reads.
         @param filename the file (YAML, XML or JSON, by extension). */
     void save(const String& filename) const;
-    /** @brief Writes `inlier_ratios` and `outlier_ratios` to an open FileStorage.
+    /** @brief Writes `inlier_ratios`, `outlier_ratios` and `inlier_stretch_range` (which load()
+        reads when present) to an open FileStorage.
         @param fs the storage, open for writing. */
     void write(FileStorage& fs) const;
+
+    /** @brief Sets the range [lo, hi] of the inlier density's stretch that fitInlierRateEM searches.
+
+        Default [0.7, 2.5], chosen for SIFT on the training warps; each shipped prior has the range
+        chosen for its detector on the training data (@ref beem_priors_per_detector).
+        @param lo the smallest stretch, > 0.
+        @param hi the largest stretch, >= lo (lo = hi: that stretch alone). */
+    void setInlierStretchRange(double lo, double hi);
+    /** @brief The range of the inlier density's stretch. @return [lo, hi]. */
+    Vec2d inlierStretchRange() const { return Vec2d(stretchLo_, stretchHi_); }
 
     /** @brief S_in, sorted. @return the inlier ratios the prior was built from. */
     const std::vector<float>& inlierSamples() const { return inliers_; }
@@ -94,7 +128,8 @@ public:
         conditioned on r <= r_thresh.
 
     The outlier density is fixed; with @p adaptScale the inlier density's stretch s is free over
-    [0.7, 2.5] (41 steps even in log, searched coarse to fine), else s = 1. At each s, alpha
+    inlierStretchRange() (41 steps even in log, searched coarse to fine; one step when the range is
+    one value), else s = 1. At each s, alpha
     maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the ratios
     binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the
     N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so that both fits report the
@@ -108,9 +143,11 @@ public:
     InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                   bool adaptScale) const;
 
-    /** @brief The image files (of Debian's opencv-doc) that the default priors were learned from.
+    /** @brief The image files (of Debian's opencv-doc) that the default priors of @p detector were
+        learned from.
+        @param detector a PriorDetector. Default DETECTOR_SIFT.
         @return their file names, as the shipped data records them. */
-    static std::vector<String> defaultTrainingImages();
+    static std::vector<String> defaultTrainingImages(int detector = DETECTOR_SIFT);
 
     /** @brief P_in(r) of eq. (2), alpha being the inlier rate among the ratios <= @p ratioThreshold
         and both densities conditioned on that.
@@ -140,6 +177,7 @@ private:
     // For the cells of a grid over [0, 2), the number of samples below each cell: the empirical
     // CDFs in O(1), exactly (the scale fit evaluates them about 1300 times per call).
     std::vector<int> inlierCells_, outlierCells_;
+    double stretchLo_ = 0.7, stretchHi_ = 2.5;
 };
 
 /** @brief P_om: the distribution of the support of outlier models (Section V of
@@ -155,12 +193,14 @@ public:
     /** @brief Builds the distribution from recorded support fractions.
         @param supportFractions chance-support fractions of outlier models, in [0, 1]. */
     explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
-    /** @brief The fractions shipped with the module, learned on unrelated training pairs
-        (@ref beem_priors) at a threshold of 1.5 px.
-        @return one shared instance. */
-    static Ptr<OutlierSupportDistribution> createDefault();
+    /** @brief The fractions shipped with the module for @p detector, learned on unrelated training
+        pairs with that detector's keypoints (@ref beem_priors) at a threshold of 1.5 px.
+        @param detector a PriorDetector. Default DETECTOR_SIFT.
+        @return one shared instance per detector. */
+    static Ptr<OutlierSupportDistribution> createDefault(int detector = DETECTOR_SIFT);
     /** @brief Reads `outlier_support_fractions` from a FileStorage file.
-        @param filename a file that save() wrote (YAML, XML or JSON, by extension).
+        @param filename a file that save() or samples/beem_learn_prior wrote (YAML, XML or JSON, by
+            extension); other nodes are ignored, so one file may hold a whole prior.
         @return the distribution; throws cv::Exception when the file cannot be opened or the node is
             missing or invalid. */
     static Ptr<OutlierSupportDistribution> load(const String& filename);
