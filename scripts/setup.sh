@@ -4,9 +4,10 @@
 # everything in place and downloads nothing.
 #
 # Installs: the compiler tool chain (and clang with its sanitizer and libFuzzer runtimes), CMake,
-# Ninja, OpenCV 4.6, Eigen 3, Doxygen (with bibtex); unpacks Debian's OpenCV source (for the ts test/perf harness, which
-# Debian does not package) and the real sample images of Debian's opencv-doc package into the beem
-# cache folder.
+# Ninja, OpenCV 4.6, Eigen 3, Doxygen (with bibtex, for the doc target), Python 3's headers and
+# numpy (for the in-tree cv2 build); unpacks Debian's OpenCV source (for the ts test/perf harness,
+# which Debian does not package, and the in-tree build) and the real sample images of Debian's
+# opencv-doc package into the beem cache folder.
 #
 #   BEEM_CACHE_DIR  where the OpenCV source and the data go (default: ~/.cache/beem)
 set -euo pipefail
@@ -16,7 +17,8 @@ src_dir=$cache_dir/opencv-source
 data_dir=$cache_dir/data
 packages=(build-essential cmake ninja-build pkg-config libopencv-dev libeigen3-dev
           clang-format xz-utils
-          clang libclang-rt-14-dev  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+          clang libclang-rt-14-dev   # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+          python3-dev python3-numpy  # scripts/build-in-opencv-tree.sh --python: OpenCV's cv2
           doxygen texlive-binaries)  # the doc target: Doxygen, and bibtex for its @cite
 # The images of the tests (modules/beem/doc/priors.md, "test images")...
 data_files=(aloeL.jpg aloeR.jpg aloeGT.png graf1.png graf3.png H1to3p.xml box.png box_in_scene.png)

@@ -29,6 +29,14 @@ BEEMParams::BEEMParams()
       exploitationRestartGain(0.01),
       detector(beem::DETECTOR_SIFT) {}
 
+Ptr<beem::RatioPrior> BEEMParams::usedRatioPrior() const {
+    return ratioPrior ? ratioPrior : beem::RatioPrior::createDefault(detector);
+}
+
+Ptr<beem::OutlierSupportDistribution> BEEMParams::usedOutlierSupport() const {
+    return outlierSupport ? outlierSupport : beem::OutlierSupportDistribution::createDefault(detector);
+}
+
 BEEMReport::BEEMReport()
     : sampleKind(SAMPLE_2SIFT),
       iterations(0),
@@ -267,14 +275,12 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
              Lap& lap, OutputArray mask, BEEMReport& report) {
     report.sampleKind = pointSamples ? BEEMReport::SAMPLE_POINTS : BEEMReport::SAMPLE_2SIFT;
     report.usedCorrespondences = (int)corr.size();
-    const Ptr<beem::RatioPrior> prior =
-        params.ratioPrior ? params.ratioPrior : beem::RatioPrior::createDefault(params.detector);
+    const Ptr<beem::RatioPrior> prior = params.usedRatioPrior();
     // The learned P_om is of chance supports of 2-SIFT hypotheses; point samples use the paper's
     // limit alone (a distribution without samples).
     const Ptr<beem::OutlierSupportDistribution> pom =
-        pointSamples            ? makePtr<beem::OutlierSupportDistribution>(std::vector<float>())
-        : params.outlierSupport ? params.outlierSupport
-                                : beem::OutlierSupportDistribution::createDefault(params.detector);
+        pointSamples ? makePtr<beem::OutlierSupportDistribution>(std::vector<float>())
+                     : params.usedOutlierSupport();
 
     beem::InlierRateFit fit;
     if (havePrior) {

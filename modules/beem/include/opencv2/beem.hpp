@@ -193,14 +193,28 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         (beem::RatioPrior::createDefault(detector)).
 
         beem::RatioPrior::load reads one that samples/beem_learn_prior learned
-        (@ref beem_priors_calibration). Default empty. */
+        (@ref beem_priors_calibration). In Python: setRatioPrior() and usedRatioPrior(). Default
+        empty. */
     Ptr<beem::RatioPrior> ratioPrior;
     /** @brief P_om; empty (the default) means the shipped distribution of `detector`
         (beem::OutlierSupportDistribution::createDefault(detector)).
 
         beem::OutlierSupportDistribution::load reads it from the same file as the ratio densities.
-        Default empty. */
+        In Python: setOutlierSupport() and usedOutlierSupport(). Default empty. */
     Ptr<beem::OutlierSupportDistribution> outlierSupport;
+
+    /** @brief Sets ratioPrior (Python's way to it: the binding cannot hand out an empty Ptr).
+        @param prior the ratio densities; empty for the shipped prior of `detector`. */
+    CV_WRAP void setRatioPrior(const Ptr<beem::RatioPrior>& prior) { ratioPrior = prior; }
+    /** @brief Sets outlierSupport.
+        @param pom the distribution; empty for the shipped one of `detector`. */
+    CV_WRAP void setOutlierSupport(const Ptr<beem::OutlierSupportDistribution>& pom) { outlierSupport = pom; }
+    /** @brief The ratio densities a call with these parameters uses.
+        @return ratioPrior, or when it is empty the shipped prior of `detector`; never empty. */
+    CV_WRAP Ptr<beem::RatioPrior> usedRatioPrior() const;
+    /** @brief The P_om a call with 2-SIFT samples uses.
+        @return outlierSupport, or when it is empty the shipped one of `detector`. */
+    CV_WRAP Ptr<beem::OutlierSupportDistribution> usedOutlierSupport() const;
 };
 
 /** @brief What findFundamentalMatBEEM did: the counts of each state of the search, the prior fit,
@@ -304,6 +318,9 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
 /** @overload
 @brief Estimates the fundamental matrix from SIFT correspondences with BEEM, and reports what the
 search did.
+
+In Python this overload is findFundamentalMatBEEMWithReport, so that `params` can be passed by
+keyword there and here alike.
 @param keypoints1 keypoints of the first image; keypoints1[i] corresponds to keypoints2[i].
 @param keypoints2 keypoints of the second image, same length.
 @param ratios N distance ratios in [0, 1], CV_32F or CV_64F.
@@ -312,10 +329,10 @@ search did.
 @param report output: the counts, the prior fit, the degeneracy measures and the stage times.
 @return F as the overload above returns it.
 */
-CV_EXPORTS_W Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1,
-                                        const std::vector<KeyPoint>& keypoints2, InputArray ratios,
-                                        OutputArray mask, const BEEMParams& params,
-                                        CV_OUT BEEMReport& report);
+CV_EXPORTS_AS(findFundamentalMatBEEMWithReport)
+Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,
+                           InputArray ratios, OutputArray mask, const BEEMParams& params,
+                           CV_OUT BEEMReport& report);
 
 /** @overload
 @brief The shape of cv::findFundamentalMat(points1, points2, method, ransacReprojThreshold,
@@ -373,6 +390,8 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, 
 /** @overload
 @brief Estimates F from point correspondences alone, and reports what the search did
 (BEEMReport::sampleKind = SAMPLE_POINTS).
+
+In Python: findFundamentalMatBEEMWithReport.
 @param points1 N points of the first image (N x 2, N x 1 2-channel, or a vector of points).
 @param points2 the N corresponding points of the second image, same layout.
 @param ratios optional N distance ratios; noArray() for no prior.
@@ -381,9 +400,9 @@ CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, 
 @param report output: the counts, the prior fit, the degeneracy measures and the stage times.
 @return F as the points-only overload above returns it.
 */
-CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
-                                        OutputArray mask, const BEEMParams& params,
-                                        CV_OUT BEEMReport& report);
+CV_EXPORTS_AS(findFundamentalMatBEEMWithReport)
+Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios, OutputArray mask,
+                           const BEEMParams& params, CV_OUT BEEMReport& report);
 
 /** @overload
 @brief For cv::Mat (and cv::Mat_) points, which also convert to std::vector<KeyPoint> (through

@@ -48,27 +48,27 @@ maximum likelihood), and turns ratios into inlier probabilities with Bayes' rule
 samples are swappable: learn them from your own labelled image pairs (samples/beem_learn_prior) and
 load them with load(); @ref beem_priors describes the shipped ones.
 */
-class CV_EXPORTS RatioPrior {
+class CV_EXPORTS_W RatioPrior {
 public:
     /** @brief Builds the densities from two labelled samples.
         @param inlierRatios S_in, ratios of known inliers in [0, 1] (at least 10)
         @param outlierRatios S_out, ratios of known outliers in [0, 1] (at least 10) */
-    RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
+    CV_WRAP RatioPrior(const std::vector<float>& inlierRatios, const std::vector<float>& outlierRatios);
 
     /** @brief The samples shipped with the module for @p detector, learned from the training images
         of Debian's opencv-doc (@ref beem_priors).
         @param detector a PriorDetector. Default DETECTOR_SIFT.
         @return one shared instance per detector. */
-    static Ptr<RatioPrior> createDefault(int detector = DETECTOR_SIFT);
+    CV_WRAP static Ptr<RatioPrior> createDefault(int detector = DETECTOR_SIFT);
     /** @brief Reads `inlier_ratios` and `outlier_ratios` from a FileStorage file.
         @param filename a file that save() or samples/beem_learn_prior wrote (YAML, JSON or XML, by
             extension); other nodes, such as P_om's, are ignored.
         @return the prior; throws cv::Exception when the file cannot be opened, a node is missing or a
             sample is invalid. */
-    static Ptr<RatioPrior> load(const String& filename);
+    CV_WRAP static Ptr<RatioPrior> load(const String& filename);
     /** @brief Writes both samples to a FileStorage file that load() reads.
         @param filename the file (YAML, XML or JSON, by extension). */
-    void save(const String& filename) const;
+    CV_WRAP void save(const String& filename) const;
     /** @brief Writes `inlier_ratios`, `outlier_ratios` and `inlier_stretch_range` (which load()
         reads when present) to an open FileStorage.
         @param fs the storage, open for writing. */
@@ -80,14 +80,14 @@ public:
         chosen for its detector on the training data (@ref beem_priors_per_detector).
         @param lo the smallest stretch, > 0.
         @param hi the largest stretch, >= lo (lo = hi: that stretch alone). */
-    void setInlierStretchRange(double lo, double hi);
+    CV_WRAP void setInlierStretchRange(double lo, double hi);
     /** @brief The range of the inlier density's stretch. @return [lo, hi]. */
-    Vec2d inlierStretchRange() const { return Vec2d(stretchLo_, stretchHi_); }
+    CV_WRAP Vec2d inlierStretchRange() const { return Vec2d(stretchLo_, stretchHi_); }
 
     /** @brief S_in, sorted. @return the inlier ratios the prior was built from. */
-    const std::vector<float>& inlierSamples() const { return inliers_; }
+    CV_WRAP const std::vector<float>& inlierSamples() const { return inliers_; }
     /** @brief S_out, sorted. @return the outlier ratios the prior was built from. */
-    const std::vector<float>& outlierSamples() const { return outliers_; }
+    CV_WRAP const std::vector<float>& outlierSamples() const { return outliers_; }
 
     /** @brief f_in(r / scale) / scale: the KDE of S_in, stretched by @p scale.
         @param r a ratio.
@@ -188,30 +188,30 @@ wrong matches, beyond the two sampled correspondences themselves (they support t
 construction), recorded on unrelated image pairs. cdf() is the empirical CDF with one more
 sample placed at the support limit, so P_om reaches 1 only at the limit or beyond.
 */
-class CV_EXPORTS OutlierSupportDistribution {
+class CV_EXPORTS_W OutlierSupportDistribution {
 public:
     /** @brief Builds the distribution from recorded support fractions.
         @param supportFractions chance-support fractions of outlier models, in [0, 1]. */
-    explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
+    CV_WRAP explicit OutlierSupportDistribution(const std::vector<float>& supportFractions);
     /** @brief The fractions shipped with the module for @p detector, learned on unrelated training
         pairs with that detector's keypoints (@ref beem_priors) at a threshold of 1.5 px.
         @param detector a PriorDetector. Default DETECTOR_SIFT.
         @return one shared instance per detector. */
-    static Ptr<OutlierSupportDistribution> createDefault(int detector = DETECTOR_SIFT);
+    CV_WRAP static Ptr<OutlierSupportDistribution> createDefault(int detector = DETECTOR_SIFT);
     /** @brief Reads `outlier_support_fractions` from a FileStorage file.
         @param filename a file that save() or samples/beem_learn_prior wrote (YAML, XML or JSON, by
             extension); other nodes are ignored, so one file may hold a whole prior.
         @return the distribution; throws cv::Exception when the file cannot be opened or the node is
             missing or invalid. */
-    static Ptr<OutlierSupportDistribution> load(const String& filename);
+    CV_WRAP static Ptr<OutlierSupportDistribution> load(const String& filename);
     /** @brief Writes the fractions to a FileStorage file that load() reads.
         @param filename the file (YAML, XML or JSON, by extension). */
-    void save(const String& filename) const;
+    CV_WRAP void save(const String& filename) const;
     /** @brief Writes `outlier_support_fractions` to an open FileStorage.
         @param fs the storage, open for writing. */
     void write(FileStorage& fs) const;
     /** @brief The recorded fractions, sorted. @return the samples. */
-    const std::vector<float>& samples() const { return samples_; }
+    CV_WRAP const std::vector<float>& samples() const { return samples_; }
 
     /** @brief P_om(fraction): probability that an outlier model has at most this fraction of chance
         supporters; 1 at and above @p supportLimit. The large-|C| form: see supportCdf().
