@@ -109,6 +109,7 @@ if(BEEM_TESTS_ENABLED AND BEEM_BUILD_SAMPLES)
 endif()
 
 include(cmake/BeemInstall.cmake)
+include(cmake/BeemDoc.cmake)  # the `doc` target (Doxygen)
 if(BEEM_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

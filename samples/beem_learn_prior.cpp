@@ -9,16 +9,17 @@
 //     are (rescale, blur, noise, JPEG);
 //   - P_om samples, the chance support of 2-SIFT-NSC models fitted to two wrong matches, on
 //     unrelated pairs of training images (beem::priorTrainingUnrelatedPairs()).
-// No image of the tests is read (beem::accuracyTestImages(); doc/priors.md lists both).
+// No image of the tests is read (beem::accuracyTestImages(); modules/beem/doc/priors.md lists both).
 // --evaluate prints the error of the inlier-rate fit on the training warps, each warp's image left
 // out of the prior it is fitted with: what the fit's constants were chosen on.
 //
-// Calibration on your own data (doc/priors.md, "Calibrating for a new detector"): --cases= takes
-// labelled case files (shared/case-format.md; a case with an F but no labels is labelled by it) and
-// --pairs= a list of image pairs with a known F or homography; their inliers and outliers give
-// S_in / S_out, and the wrong matches (of unrelated pairs, or else the outliers of the labelled
-// ones) P_om. --plot= writes the densities, P_in(r) for several alpha, P_om and P_q as PNG plots
-// like the paper's Figures 3 and 8, of a learned prior or (--plot-prior=) of a saved or shipped one.
+// Calibration on your own data (modules/beem/doc/priors.md, "Calibrating for a new detector"):
+// --cases= takes labelled case files (shared/case-format.md; a case with an F but no labels is
+// labelled by it) and --pairs= a list of image pairs with a known F or homography; their inliers
+// and outliers give S_in / S_out, and the wrong matches (of unrelated pairs, or else the outliers
+// of the labelled ones) P_om. --plot= writes the densities, P_in(r) for several alpha, P_om and P_q
+// as PNG plots like the paper's Figures 3 and 8, of a learned prior or (--plot-prior=) of a saved
+// or shipped one.
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -806,8 +807,8 @@ int main(int argc, char** argv) {
           << " --threshold=" << threshold << " --stretch=" << format("%g,%g", stretchLo, stretchHi)
           << (realInSamples ? " --real-in-samples=true" : "")
           << " --inc=<this file>\n"
-             "// from the training images of Debian's opencv-doc (doc/priors.md), none of which a test "
-             "reads:\n"
+             "// from the training images of Debian's opencv-doc (modules/beem/doc/priors.md), none of "
+             "which a test reads:\n"
              "// S_in and S_out from random homography warps (sharp, degraded, tilted, tilted and degraded\n"
              "// in turn) of\n//  ";
         for (const std::string& name : images) f << " " << name;

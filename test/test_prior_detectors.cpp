@@ -157,7 +157,7 @@ TEST(BEEM_PriorDetectors, prior_file_saves_and_loads) {
 }
 
 TEST(BEEM_PriorDetectors, stretch_range_is_the_priors) {
-    // Chosen per detector on the training data (doc/priors.md): ORB's narrower.
+    // Chosen per detector on the training data (modules/beem/doc/priors.md): ORB's narrower.
     EXPECT_EQ(Vec2d(0.7, 2.5), RatioPrior::createDefault(DETECTOR_SIFT)->inlierStretchRange());
     EXPECT_EQ(Vec2d(0.7, 1.6), RatioPrior::createDefault(DETECTOR_ORB)->inlierStretchRange());
     EXPECT_EQ(Vec2d(0.7, 2.5), RatioPrior::createDefault(DETECTOR_AKAZE)->inlierStretchRange());
@@ -227,7 +227,7 @@ TEST(BEEM_PriorDetectors, inlier_rate_of_degraded_akaze_pairs_does_not_collapse)
 // Issue #14's bars, as BEEM_Prior_Real checks them for SIFT, are not met by the binary detectors'
 // priors (measured, mean |alpha-hat - alpha|: ORB 0.22 clean, 0.20 degraded with one collapse, graf
 // 0.21 -> 0.01; AKAZE 0.23 and 0.16): both overestimate alpha on most test pairs, whose inlier ratios
-// are lower than those of the training warps (doc/priors.md). Disabled; run them with
+// are lower than those of the training warps (modules/beem/doc/priors.md). Disabled; run them with
 // --gtest_also_run_disabled_tests.
 TEST(BEEM_PriorDetectors, DISABLED_inlier_rate_of_degraded_test_pairs) {
     for (int d : {DETECTOR_ORB, DETECTOR_AKAZE}) {
@@ -263,7 +263,7 @@ TEST(BEEM_PriorDetectors, inlier_rate_of_unrelated_test_pairs) {
 
 TEST(BEEM_PriorDetectors, sift_prior_fits_sift_ratios_best) {
     // SIFT's matches: the SIFT prior estimates their inlier rate better than either binary prior, over
-    // the clean test pairs. (The converse does not hold: doc/priors.md.)
+    // the clean test pairs. (The converse does not hold: modules/beem/doc/priors.md.)
     const double own = rateErrors(false, DETECTOR_SIFT, DETECTOR_SIFT).mean;
     for (int d : {DETECTOR_ORB, DETECTOR_AKAZE})
         EXPECT_LT(own, rateErrors(false, DETECTOR_SIFT, d).mean) << priorDetectorName(d);

@@ -317,7 +317,7 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     std::vector<double> fo(m), fi(m);
     for (size_t b = 0; b < m; b++) fo[b] = outlierDensity(center[b]) / outMass;
     // The stretches tried: 41 even in log over the prior's range ([0.7, 2.5] for SIFT, chosen on the
-    // training warps of the default prior; doc/priors.md).
+    // training warps of the default prior; modules/beem/doc/priors.md).
     const double minScale = adaptScale ? stretchLo_ : 1.0, maxScale = adaptScale ? stretchHi_ : 1.0;
     const int steps = maxScale > minScale ? 41 : 1;
     const auto scaleAt = [&](int k) {
