@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
         "{help h | | print this help}"
         "{@what | | synthetic, aloe, chessboard, unrelated or all}"
         "{out | | output file (one case) or folder (chessboard, all, synthetic with --count > 1)}"
-        "{data | | folder of the sample images (default: $BEEM_DATA_DIR or ~/.cache/beem/data)}"
+        "{data | | folder of the sample images (default: $BEEM_DATA_DIR, $BEEM_CACHE_DIR/data or ~/.cache/beem/data)}"
         "{kind | dominant_plane | synthetic: general, dominant_plane, small_region, several_regions or "
         "repeated_structure}"
         "{n | 300 | synthetic: number of correspondences N}"

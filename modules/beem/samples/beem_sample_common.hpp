@@ -30,16 +30,18 @@ static const char* const commonKeys =
     "{threshold | 1.5       | inlier threshold: Sampson distance in px}"
     "{runs      | 1         | timed calls of each estimator (the times printed are their median)}";
 
-//! Registers the folder of the sample images with cv::samples::findFile: $BEEM_DATA_DIR, or
-//! ~/.cache/beem/data (where scripts/setup.sh puts them).
+//! Registers the folder of the sample images with cv::samples::findFile: $BEEM_DATA_DIR, else
+//! $BEEM_CACHE_DIR/data, else ~/.cache/beem/data (where scripts/setup.sh puts them).
 inline void addDataSearchPath() {
     const char* dir = std::getenv("BEEM_DATA_DIR");
-    if (dir && *dir) {
-        cv::samples::addSamplesDataSearchPath(dir);
-        return;
-    }
+    const char* cache = std::getenv("BEEM_CACHE_DIR");
     const char* home = std::getenv("HOME");
-    if (home && *home) cv::samples::addSamplesDataSearchPath(std::string(home) + "/.cache/beem/data");
+    if (dir && *dir)
+        cv::samples::addSamplesDataSearchPath(dir);
+    else if (cache && *cache)
+        cv::samples::addSamplesDataSearchPath(std::string(cache) + "/data");
+    else if (home && *home)
+        cv::samples::addSamplesDataSearchPath(std::string(home) + "/.cache/beem/data");
 }
 
 //! The images, the detector, the threshold and the number of runs of the command line, checked.

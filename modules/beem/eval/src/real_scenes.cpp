@@ -18,6 +18,8 @@ namespace beem {
 std::string sampleDataDir() {
     const char* dir = std::getenv("BEEM_DATA_DIR");
     if (dir && *dir) return dir;
+    const char* cache = std::getenv("BEEM_CACHE_DIR");  // the setup's cache, moved
+    if (cache && *cache) return std::string(cache) + "/data";
     const char* home = std::getenv("HOME");
     return std::string(home ? home : ".") + "/.cache/beem/data";
 }

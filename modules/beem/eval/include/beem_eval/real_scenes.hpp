@@ -11,8 +11,8 @@
 namespace cv {
 namespace beem {
 
-/** The folder of the sample images: $BEEM_DATA_DIR, else $HOME/.cache/beem/data (where
-    scripts/setup.sh puts them). */
+/** The folder of the sample images: $BEEM_DATA_DIR, else $BEEM_CACHE_DIR/data, else
+    $HOME/.cache/beem/data (where scripts/setup.sh puts them, as BEEM_CACHE_DIR says). */
 std::string sampleDataDir();
 
 /** @brief Putative correspondences of two sets of features of @p detector (a beem::PriorDetector),
