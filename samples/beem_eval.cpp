@@ -5,7 +5,7 @@
 // paper's rule), mean accepted, inliers and non-degenerate inliers found, median inlier error and
 // median time. Every method gets the same correspondences (ratio <= --ratio), threshold and
 // iteration cap. Case files come from samples/beem_make_cases, from the accuracy tests
-// (BEEM_ACCURACY_CASES_DIR) or from any writer of shared/case-format.md.
+// (BEEM_ACCURACY_CASES_DIR) or from any writer of modules/beem/doc/case-files.md.
 //
 //   beem_eval [--runs=N] [--seed=S] [--threshold=PX] [--max-iters=N] [--methods=BEEM,USAC_MAGSAC,...]
 //             [--ratio=R] [--by-file | --set=NAME] case.yml.gz ...

@@ -14,7 +14,7 @@
 // out of the prior it is fitted with: what the fit's constants were chosen on.
 //
 // Calibration on your own data (modules/beem/doc/priors.md, "Calibrating for a new detector"):
-// --cases= takes labelled case files (shared/case-format.md; a case with an F but no labels is
+// --cases= takes labelled case files (modules/beem/doc/case-files.md; a case with an F but no labels is
 // labelled by it) and --pairs= a list of image pairs with a known F or homography; their inliers
 // and outliers give S_in / S_out, and the wrong matches (of unrelated pairs, or else the outliers
 // of the labelled ones) P_om. --plot= writes the densities, P_in(r) for several alpha, P_om and P_q

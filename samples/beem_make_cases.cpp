@@ -1,6 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
-// Writes labelled case files (shared/case-format.md) for samples/beem_eval: synthetic scenes
+// Writes labelled case files (modules/beem/doc/case-files.md) for samples/beem_eval: synthetic scenes
 // (makeSyntheticScene) and the real cases of the accuracy tests, made by the same library
 // functions (opencv2/beem/real_scenes.hpp): aloe with its ground-truth disparity, the pairs of the
 // chessboard stereo rig, and unrelated pairs.

@@ -19,7 +19,7 @@ enum CorrespondenceLabel {
 };
 
 /** @brief One image pair's putative correspondences with the ground truth known for it, as a case
-file holds them (writeCase, readCase).
+file holds them (writeCase, readCase; the format: @ref beem_case_files).
 
 The evaluation kit, the tests and samples/beem_make_cases and samples/beem_eval use it; a user
 needs it only for matchDescriptors. */
