@@ -532,7 +532,8 @@ double inlierRateOf(const UserCase& u, double threshold) {
 int main(int argc, char** argv) {
     const String keys =
         "{help h | | print this help}"
-        "{data | | folder with the opencv-doc sample images (default: $BEEM_DATA_DIR, $BEEM_CACHE_DIR/data or ~/.cache/beem/data)}"
+        "{data | | folder with the opencv-doc sample images (default: $BEEM_DATA_DIR, $BEEM_CACHE_DIR/data "
+        "or ~/.cache/beem/data)}"
         "{detector | SIFT | features: SIFT, ORB or AKAZE (beem::createPriorFeatures, matched by "
         "matchFeatures)}"
         "{out | beem_prior.yml | FileStorage file to write (YAML, JSON or XML by its extension)}"

@@ -72,7 +72,8 @@ void differences(const Matches& m) {
                 describe(F).c_str(), mask.rows, mask.cols, mask.type() == CV_8UC1 ? "CV_8U" : "not CV_8U",
                 countNonZero(mask));
     int aboveRatio = 0;
-    for (size_t i = 0; i < m.ratios.size(); i++) aboveRatio += m.ratios[i] > 0.8f && mask.at<uchar>((int)i) != 0;
+    for (size_t i = 0; i < m.ratios.size(); i++)
+        aboveRatio += m.ratios[i] > 0.8f && mask.at<uchar>((int)i) != 0;
     F = findFundamentalMatBEEM(q1, q2, noArray(), mask);
     std::printf("| BEEM, points only (%zu matches) | %s | %dx%d, %d set |\n", q1.size(), describe(F).c_str(),
                 mask.rows, mask.cols, countNonZero(mask));
@@ -82,18 +83,20 @@ void differences(const Matches& m) {
                                                    {FM_RANSAC, "FM_RANSAC"}};
     for (const auto& method : methods) {
         F = findFundamentalMat(q1, q2, method.first, 1.5, 0.99, 10000, mask);
-        std::printf("| %s (%zu matches) | %s | %dx%d, %d set |\n", method.second, q1.size(), describe(F).c_str(),
-                    mask.rows, mask.cols, countNonZero(mask));
+        std::printf("| %s (%zu matches) | %s | %dx%d, %d set |\n", method.second, q1.size(),
+                    describe(F).c_str(), mask.rows, mask.cols, countNonZero(mask));
     }
     std::printf("\nBEEM's mask entries set on matches with a ratio above 0.8: %d\n\n", aboveRatio);
 
     std::printf("## Bad input\n\n| input | method | outcome |\n| --- | --- | --- |\n");
-    attempt("threshold -1", "FM_RANSAC", [&] { return findFundamentalMat(q1, q2, FM_RANSAC, -1, 0.99, 10000); });
+    attempt("threshold -1", "FM_RANSAC",
+            [&] { return findFundamentalMat(q1, q2, FM_RANSAC, -1, 0.99, 10000); });
     attempt("threshold -1", "USAC_DEFAULT",
             [&] { return findFundamentalMat(q1, q2, USAC_DEFAULT, -1, 0.99, 10000); });
     attempt("threshold -1", "BEEM",
             [&] { return findFundamentalMatBEEM(m.keypoints1, m.keypoints2, m.ratios, -1, 0.99, 10000); });
-    attempt("confidence 1.5", "FM_RANSAC", [&] { return findFundamentalMat(q1, q2, FM_RANSAC, 1.5, 1.5, 10000); });
+    attempt("confidence 1.5", "FM_RANSAC",
+            [&] { return findFundamentalMat(q1, q2, FM_RANSAC, 1.5, 1.5, 10000); });
     attempt("confidence 1.5", "USAC_DEFAULT",
             [&] { return findFundamentalMat(q1, q2, USAC_DEFAULT, 1.5, 1.5, 10000); });
     attempt("confidence 1.5", "BEEM",
@@ -104,7 +107,8 @@ void differences(const Matches& m) {
             [&] { return findFundamentalMat(nan1, q2, FM_RANSAC, 1.5, 0.99, 10000); });
     attempt("a NaN coordinate (points1[5])", "USAC_DEFAULT",
             [&] { return findFundamentalMat(nan1, q2, USAC_DEFAULT, 1.5, 0.99, 10000); });
-    attempt("a NaN coordinate (points1[5])", "BEEM", [&] { return findFundamentalMatBEEM(nan1, q2, noArray()); });
+    attempt("a NaN coordinate (points1[5])", "BEEM",
+            [&] { return findFundamentalMatBEEM(nan1, q2, noArray()); });
     const std::vector<Point2f> shorter(q2.begin(), q2.end() - 1);
     attempt("points2 one shorter", "FM_RANSAC",
             [&] { return findFundamentalMat(q1, shorter, FM_RANSAC, 1.5, 0.99, 10000); });
@@ -120,16 +124,19 @@ void differences(const Matches& m) {
 void dominantPlane(const Matches& m) {
     Mat onPlane;
     findHomography(m.used1, m.used2, RANSAC, 3.0, onPlane, 10000, 0.999);
-    std::printf("## Inliers on and off the dominant homography\n\n%zu matches with ratio <= 0.8; the dominant "
-                "homography (RANSAC, 3 px) holds %d of them.\n\n",
-                m.used1.size(), countNonZero(onPlane));
+    std::printf(
+        "## Inliers on and off the dominant homography\n\n%zu matches with ratio <= 0.8; the dominant "
+        "homography (RANSAC, 3 px) holds %d of them.\n\n",
+        m.used1.size(), countNonZero(onPlane));
     std::printf("| method | F | inliers | on the plane | off it |\n| --- | --- | ---: | ---: | ---: |\n");
     auto row = [&](const char* name, const Mat& F, const std::vector<uchar>& inlier) {
         int on = 0, off = 0;
         for (size_t j = 0; j < inlier.size(); j++) {
             if (!inlier[j]) continue;
-            if (onPlane.at<uchar>((int)j)) on++;
-            else off++;
+            if (onPlane.at<uchar>((int)j))
+                on++;
+            else
+                off++;
         }
         std::printf("| %s | %s | %d | %d | %d |\n", name, F.empty() ? "none" : "found", on + off, on, off);
     };
@@ -143,8 +150,10 @@ void dominantPlane(const Matches& m) {
         for (size_t j = 0; j < inlier.size() && !F.empty(); j++) inlier[j] = mask.at<uchar>(m.usedIndex[j]);
         row(format("BEEM, seed %d (planarFraction %.2f)", seed, report.planarFraction).c_str(), F, inlier);
     }
-    const std::pair<int, const char*> methods[] = {{USAC_DEFAULT, "USAC_DEFAULT"}, {USAC_ACCURATE, "USAC_ACCURATE"},
-                                                   {USAC_MAGSAC, "USAC_MAGSAC"},   {USAC_PROSAC, "USAC_PROSAC"},
+    const std::pair<int, const char*> methods[] = {{USAC_DEFAULT, "USAC_DEFAULT"},
+                                                   {USAC_ACCURATE, "USAC_ACCURATE"},
+                                                   {USAC_MAGSAC, "USAC_MAGSAC"},
+                                                   {USAC_PROSAC, "USAC_PROSAC"},
                                                    {FM_RANSAC, "FM_RANSAC"}};
     for (const auto& method : methods) {
         // USAC_PROSAC takes the matches best first: sorted by ratio.
@@ -172,11 +181,13 @@ void dominantPlane(const Matches& m) {
 int main(int argc, char** argv) {
     const String keys =
         "{help h | | print this help}"
-        "{@image1 | | first image; a bare name is looked for in the data folder (default: aloeL.jpg, at 1/2 scale)}"
+        "{@image1 | | first image; a bare name is looked for in the data folder (default: aloeL.jpg, at 1/2 "
+        "scale)}"
         "{@image2 | | second image (default: aloeR.jpg)}"
         "{plane | false | count the inliers on and off the dominant homography instead}";
     CommandLineParser parser(argc, argv, keys);
-    parser.about("Measures how findFundamentalMatBEEM and findFundamentalMat differ (modules/beem/doc/migration.md).");
+    parser.about(
+        "Measures how findFundamentalMatBEEM and findFundamentalMat differ (modules/beem/doc/migration.md).");
     if (parser.has("help")) {
         parser.printMessage();
         return 0;
@@ -190,8 +201,8 @@ int main(int argc, char** argv) {
         if (p->find('/') == std::string::npos) *p = beem::sampleDataDir() + "/" + *p;
     Mat im1 = imread(p1, IMREAD_GRAYSCALE), im2 = imread(p2, IMREAD_GRAYSCALE);
     if (im1.empty() || im2.empty()) {
-        std::fprintf(stderr, "cannot read %s or %s (run scripts/setup.sh to get the sample images)\n", p1.c_str(),
-                     p2.c_str());
+        std::fprintf(stderr, "cannot read %s or %s (run scripts/setup.sh to get the sample images)\n",
+                     p1.c_str(), p2.c_str());
         return 1;
     }
     if (aloe) {

@@ -99,7 +99,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     CV_PROP_RW int maxNoImprovement;
     /** @brief Support rate |S|/|C| above which a model cannot be an outlier model (the paper's 0.035).
 
-        
+
         P_om = 1 once even an outlier model of this rate would have fewer chance supporters than
         the best model but for a 1/1000 chance (at large |C|, just above the rate; at small |C|,
         a few more supporters). Default 0.035. */
