@@ -37,8 +37,11 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     scale_ = spread > 0 && std::isfinite(spread) ? 1.0 / spread : 1.0;
     // Only the single-precision copies are kept; the rare double-precision verdicts read the
     // correspondences themselves (a copy of those too was 7% of a call at |C| = 10000).
+    // Centres only: the other three points are the centre and are never read, so they are not
+    // copied (the maxima below are the same either way).
+    const int points = centresOnly_ ? 1 : 4;
     for (int j = 0; j < 4; j++) maxFloat_[j] = maxPixel_[j] = 0;
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < points; k++) {
         fx1_[k].resize(n_);
         fy1_[k].resize(n_);
         fx2_[k].resize(n_);
@@ -47,7 +50,7 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     fOffThreshold2_.resize(n_);
     for (int i = 0; i < n_; i++) {
         const SiftCorrespondence& c = corr[i];
-        for (int k = 0; k < 4; k++) {
+        for (int k = 0; k < points; k++) {
             fx1_[k][i] = (float)((c.x1[k] - centre1_[0]) * scale_);
             fy1_[k][i] = (float)((c.y1[k] - centre1_[1]) * scale_);
             fx2_[k][i] = (float)((c.x2[k] - centre2_[0]) * scale_);
