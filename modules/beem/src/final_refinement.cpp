@@ -12,15 +12,15 @@ namespace {
 
 // Truncated at the threshold (MSAC), so that a refit cannot win by pushing points out of the set;
 // the centres within the threshold are written to @p inliers.
-double sampsonCost(const std::vector<PointPair>& centres, const Eigen::Matrix3d& F, double thr2,
+double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& F, double thr2,
                    std::vector<int>& inliers) {
-    const int n = (int)centres.size();
+    const int n = (int)corr.size();
     inliers.resize(n);
     int count = 0;
     double cost = 0;
     for (int i = 0; i < n; i++) {
-        const PointPair& p = centres[i];
-        const double e = sampsonSquared(F, p[0], p[1], p[2], p[3]);
+        const SiftCorrespondence& c = corr[i];
+        const double e = sampsonSquared(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0));
         inliers[count] = i;  // written without a branch, kept when within the threshold
         count += e <= thr2;
         cost += std::min(thr2, e);
@@ -44,17 +44,23 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
                       Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints) {
     const double thr2 = threshold * threshold;
-    std::vector<PointPair> centres(corr.size());
-    for (size_t i = 0; i < corr.size(); i++)
-        centres[i] << corr[i].x1[0], corr[i].y1[0], corr[i].x2[0], corr[i].y2[0];
+    // The four points of each member pin down F where the centres alone cannot (a small or
+    // clustered support); a large support that spans the scene does not need them, and with four
+    // times the points that fit was a quarter of the refinement's cost at |C| = 8871.
+    const bool fourPointFit = siftPoints && (!wellSpread || support.size() < kWellPosedSupport);
+    // Sized once for the largest fit: at |C| = 8261 the buffers grown by push_back were a quarter
+    // of a call's fresh memory, whose first touch (page faults) costs more time than the arithmetic.
     std::vector<PointPair> pts;
     std::vector<double> weights;
+    pts.reserve(fourPointFit ? std::max(corr.size(), 4 * support.size()) : corr.size());
+    weights.reserve(corr.size());
     auto fitOn = [&](const std::vector<int>& set, const Eigen::Matrix3d* previous, Eigen::Matrix3d& out) {
         pts.clear();
         weights.clear();
         for (int i : set) {
-            const PointPair& p = centres[i];
-            pts.push_back(p);
+            const SiftCorrespondence& c = corr[i];
+            pts.emplace_back(c.x1(0), c.y1(0), c.x2(0), c.y2(0));
+            const PointPair& p = pts.back();
             double w = 1.0;
             if (previous) {
                 // Weighting the algebraic residual by the inverse squared gradient norm of the
@@ -72,10 +78,10 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     };
 
     F = rank2(start);
-    double cost = sampsonCost(centres, F, thr2, inliers);
+    double cost = sampsonCost(corr, F, thr2, inliers);
     std::vector<int> set;
     auto keepIfCheaper = [&](const Eigen::Matrix3d& candidate) {
-        const double c = sampsonCost(centres, candidate, thr2, set);
+        const double c = sampsonCost(corr, candidate, thr2, set);
         if (!(c < cost)) return;
         F = candidate;
         cost = c;
@@ -83,20 +89,17 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     };
     Eigen::Matrix3d fitted;
     if (support.size() >= 8 && fitOn(support, nullptr, fitted)) keepIfCheaper(fitted);
-    // The four points of each member pin down F where the centres alone cannot (a small or
-    // clustered support); a large support that spans the scene does not need them, and with four
-    // times the points that fit was a quarter of the refinement's cost at |C| = 8871.
-    if (siftPoints && (!wellSpread || support.size() < kWellPosedSupport)) {
+    if (fourPointFit) {
         pts.clear();
         for (int i : support)
             for (int k = 0; k < 4; k++)
-                pts.emplace_back(corr[i].x1[k], corr[i].y1[k], corr[i].x2[k], corr[i].y2[k]);
+                pts.emplace_back(corr[i].x1(k), corr[i].y1(k), corr[i].x2(k), corr[i].y2(k));
         if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
     }
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
         if (!fitOn(inliers, &F, fitted)) break;
-        const double nextCost = sampsonCost(centres, fitted, thr2, next);
+        const double nextCost = sampsonCost(corr, fitted, thr2, next);
         if (!(nextCost < cost)) break;
         // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8,
         // then 1e-11); once a step gains less than 1e-6 of the cost, the next ones gain less still.

@@ -217,17 +217,15 @@ namespace {
 // A keypoint without orientation (OpenCV's angle -1) or size has no SIFT points.
 bool hasSiftPoints(const KeyPoint& k) { return k.angle >= 0 && k.size > 0; }
 
-// A point correspondence in the scorer's form: the three extra points are the centre and share its
-// threshold, so that the four-point test is the centre test.
+// A point correspondence in the scorer's form: the three extra points are the centre (l = 0) and
+// share its threshold, so that the four-point test is the centre test.
 beem::detail::SiftCorrespondence makePointCorrespondence(const Point2d& p1, const Point2d& p2,
                                                          double threshold) {
     beem::detail::SiftCorrespondence c;
-    for (int k = 0; k < 4; k++) {
-        c.x1[k] = p1.x;
-        c.y1[k] = p1.y;
-        c.x2[k] = p2.x;
-        c.y2[k] = p2.y;
-    }
+    c.v1.x = p1.x;
+    c.v1.y = p1.y;
+    c.v2.x = p2.x;
+    c.v2.y = p2.y;
     c.offThreshold2 = threshold * threshold;
     return c;
 }

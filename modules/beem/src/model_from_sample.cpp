@@ -9,10 +9,10 @@ namespace detail {
 
 namespace {
 void addCentre(const SiftCorrespondence& c, std::vector<PointPair>& out) {
-    out.emplace_back(c.x1[0], c.y1[0], c.x2[0], c.y2[0]);
+    out.emplace_back(c.x1(0), c.y1(0), c.x2(0), c.y2(0));
 }
 void addFour(const SiftCorrespondence& c, std::vector<PointPair>& out) {
-    for (int k = 0; k < 4; k++) out.emplace_back(c.x1[k], c.y1[k], c.x2[k], c.y2[k]);
+    for (int k = 0; k < 4; k++) out.emplace_back(c.x1(k), c.y1(k), c.x2(k), c.y2(k));
 }
 // A local-exploration sample of |S| >= 7: the centres of the sample and the four points of the extra.
 void setCentresAndExtra(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample,

@@ -13,15 +13,8 @@ namespace detail {
 inline SiftCorrespondence makeSiftCorrespondence(const KeyPoint& k1, const KeyPoint& k2, double threshold,
                                                  double pointOffset) {
     SiftCorrespondence c;
-    Point2d p1[4], p2[4];
-    twoSiftPoints(k1, pointOffset, p1);
-    twoSiftPoints(k2, pointOffset, p2);
-    for (int k = 0; k < 4; k++) {
-        c.x1[k] = p1[k].x;
-        c.y1[k] = p1[k].y;
-        c.x2[k] = p2[k].x;
-        c.y2[k] = p2[k].y;
-    }
+    c.v1 = siftView(k1, pointOffset);
+    c.v2 = siftView(k2, pointOffset);
     c.offThreshold2 = threshold * threshold * (0.5 * k1.size) * (0.5 * k2.size);
     return c;
 }

@@ -28,19 +28,19 @@ NormalizedCentres normalizedCentres(const std::vector<SiftCorrespondence>& corr,
     p.y2.resize(m);
     double s[4] = {0, 0, 0, 0};
     for (int i : members) {
-        s[0] += corr[i].x1[0];
-        s[1] += corr[i].y1[0];
-        s[2] += corr[i].x2[0];
-        s[3] += corr[i].y2[0];
+        s[0] += corr[i].x1(0);
+        s[1] += corr[i].y1(0);
+        s[2] += corr[i].x2(0);
+        s[3] += corr[i].y2(0);
     }
     for (double& v : s) v /= (double)m;
     double d1 = 0, d2 = 0;
     for (size_t j = 0; j < m; j++) {
         const SiftCorrespondence& c = corr[members[j]];
-        p.x1[j] = c.x1[0] - s[0];
-        p.y1[j] = c.y1[0] - s[1];
-        p.x2[j] = c.x2[0] - s[2];
-        p.y2[j] = c.y2[0] - s[3];
+        p.x1[j] = c.x1(0) - s[0];
+        p.y1[j] = c.y1(0) - s[1];
+        p.x2[j] = c.x2(0) - s[2];
+        p.y2[j] = c.y2(0) - s[3];
         d1 += p.x1[j] * p.x1[j] + p.y1[j] * p.y1[j];
         d2 += p.x2[j] * p.x2[j] + p.y2[j] * p.y2[j];
     }
@@ -154,8 +154,8 @@ double SupportDegeneracy::regionRadius(const std::vector<int>& members) const {
     if (members.empty()) return 0;
     std::vector<double> x(members.size()), y(members.size());
     for (size_t j = 0; j < members.size(); j++) {
-        x[j] = corr_[members[j]].x1[0];
-        y[j] = corr_[members[j]].y1[0];
+        x[j] = corr_[members[j]].x1(0);
+        y[j] = corr_[members[j]].y1(0);
     }
     const size_t mid = members.size() / 2;
     std::nth_element(x.begin(), x.begin() + mid, x.end());
@@ -163,7 +163,7 @@ double SupportDegeneracy::regionRadius(const std::vector<int>& members) const {
     const double mx = x[mid], my = y[mid];
     std::vector<double> d2(members.size());
     for (size_t j = 0; j < members.size(); j++) {
-        const double dx = corr_[members[j]].x1[0] - mx, dy = corr_[members[j]].y1[0] - my;
+        const double dx = corr_[members[j]].x1(0) - mx, dy = corr_[members[j]].y1(0) - my;
         d2[j] = dx * dx + dy * dy;
     }
     const size_t q = std::min(d2.size() - 1, (size_t)std::ceil(kDegenerateShare * d2.size()) - 1);

@@ -8,8 +8,8 @@ namespace beem {
 namespace detail {
 
 void SupportMoments::add(const SiftCorrespondence& c, double weight) {
-    moments_.add((c.x1[0] - t1_.cx) * t1_.s, (c.y1[0] - t1_.cy) * t1_.s, (c.x2[0] - t2_.cx) * t2_.s,
-                 (c.y2[0] - t2_.cy) * t2_.s, weight);
+    moments_.add((c.x1(0) - t1_.cx) * t1_.s, (c.y1(0) - t1_.cy) * t1_.s, (c.x2(0) - t2_.cx) * t2_.s,
+                 (c.y2(0) - t2_.cy) * t2_.s, weight);
 }
 
 void SupportMoments::recompute(const std::vector<SiftCorrespondence>& corr) {
@@ -22,7 +22,7 @@ void SupportMoments::reset(const std::vector<SiftCorrespondence>& corr, const st
     members_ = support;
     std::vector<PointPair> centres;
     centres.reserve(support.size());
-    for (int i : support) centres.emplace_back(corr[i].x1[0], corr[i].y1[0], corr[i].x2[0], corr[i].y2[0]);
+    for (int i : support) centres.emplace_back(corr[i].x1(0), corr[i].y1(0), corr[i].x2(0), corr[i].y2(0));
     valid_ = computeNormalizations(centres.data(), nullptr, (int)centres.size(), t1_, t2_);
     if (valid_) recompute(corr);
 }

@@ -19,10 +19,10 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     // the gradient, hence the threshold, scales by one factor) that brings the spread to order one.
     double sum[4] = {0, 0, 0, 0};
     for (const SiftCorrespondence& c : corr) {
-        sum[0] += c.x1[0];
-        sum[1] += c.y1[0];
-        sum[2] += c.x2[0];
-        sum[3] += c.y2[0];
+        sum[0] += c.x1(0);
+        sum[1] += c.y1(0);
+        sum[2] += c.x2(0);
+        sum[3] += c.y2(0);
     }
     const double count = std::max(1, n_);
     centre1_[0] = sum[0] / count;
@@ -32,8 +32,8 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     double spread = 0;
     for (const SiftCorrespondence& c : corr)
         spread = std::max(
-            spread, std::max(std::max(std::abs(c.x1[0] - centre1_[0]), std::abs(c.y1[0] - centre1_[1])),
-                             std::max(std::abs(c.x2[0] - centre2_[0]), std::abs(c.y2[0] - centre2_[1]))));
+            spread, std::max(std::max(std::abs(c.x1(0) - centre1_[0]), std::abs(c.y1(0) - centre1_[1])),
+                             std::max(std::abs(c.x2(0) - centre2_[0]), std::abs(c.y2(0) - centre2_[1]))));
     scale_ = spread > 0 && std::isfinite(spread) ? 1.0 / spread : 1.0;
     // Only the single-precision copies are kept; the rare double-precision verdicts read the
     // correspondences themselves (a copy of those too was 7% of a call at |C| = 10000).
@@ -51,12 +51,12 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     for (int i = 0; i < n_; i++) {
         const SiftCorrespondence& c = corr[i];
         for (int k = 0; k < points; k++) {
-            fx1_[k][i] = (float)((c.x1[k] - centre1_[0]) * scale_);
-            fy1_[k][i] = (float)((c.y1[k] - centre1_[1]) * scale_);
-            fx2_[k][i] = (float)((c.x2[k] - centre2_[0]) * scale_);
-            fy2_[k][i] = (float)((c.y2[k] - centre2_[1]) * scale_);
+            fx1_[k][i] = (float)((c.x1(k) - centre1_[0]) * scale_);
+            fy1_[k][i] = (float)((c.y1(k) - centre1_[1]) * scale_);
+            fx2_[k][i] = (float)((c.x2(k) - centre2_[0]) * scale_);
+            fy2_[k][i] = (float)((c.y2(k) - centre2_[1]) * scale_);
             const float floats[4] = {fx1_[k][i], fy1_[k][i], fx2_[k][i], fy2_[k][i]};
-            const double pixels[4] = {c.x1[k], c.y1[k], c.x2[k], c.y2[k]};
+            const double pixels[4] = {c.x1(k), c.y1(k), c.x2(k), c.y2(k)};
             for (int j = 0; j < 4; j++) {
                 maxFloat_[j] = std::max(maxFloat_[j], (double)std::abs(floats[j]));
                 maxPixel_[j] = std::max(maxPixel_[j], std::abs(pixels[j]));
@@ -145,14 +145,14 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
 
 bool SupportScorer::centreConsistent(const double* f, int i) const {
     const SiftCorrespondence& c = corr_[i];
-    return sampsonMargin(f, c.x1[0], c.y1[0], c.x2[0], c.y2[0], thr2_) >= 0;
+    return sampsonMargin(f, c.x1(0), c.y1(0), c.x2(0), c.y2(0), thr2_) >= 0;
 }
 
 bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
     const SiftCorrespondence& c = corr_[i];
     bool all = true;  // all three tested, without a branch per point
     for (int k = 1; k < 4; k++)
-        all &= sampsonMargin(f, c.x1[k], c.y1[k], c.x2[k], c.y2[k], c.offThreshold2) >= 0;
+        all &= sampsonMargin(f, c.x1(k), c.y1(k), c.x2(k), c.y2(k), c.offThreshold2) >= 0;
     return all;
 }
 

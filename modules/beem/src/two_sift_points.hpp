@@ -8,13 +8,52 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-/** The four points of both keypoints of one SIFT correspondence and the squared thresholds of its
-    consistency test, computed once per call of the estimator. */
-struct SiftCorrespondence {
-    double x1[4], y1[4];   // first view: centre, then the three points at 0, 120, 240 degrees
-    double x2[4], y2[4];   // second view
-    double offThreshold2;  // (threshold * sqrt(s1 * s2))^2 for the three extra points
+/** One keypoint as the estimator reads its four points: the centre, and the three points at
+    distance l from it at the angle theta and theta + 120, + 240 degrees. Point k = 1..3 is
+    centre + l * direction(k), computed on each read from the cosine and sine of theta, in the same
+    double operations as beem::twoSiftPoints, so the values are the same. (With the sixteen
+    coordinates stored, a correspondence took 136 bytes instead of 88. At |C| = 8261, 70% inliers,
+    a call then touched 610 fresh pages instead of 433, and those page faults cost more time than
+    the arithmetic on the memory.) */
+struct SiftView {
+    double x = 0, y = 0;  // the centre
+    double l = 0;         // pointOffset * KeyPoint::size; 0: all four points are the centre
+    double c = 1, s = 0;  // cos and sin of theta
+
+    double px(int k) const { return k == 0 ? x : x + l * dx(k); }
+    double py(int k) const { return k == 0 ? y : y + l * dy(k); }
+    // The directions theta, theta + 120 and theta + 240 degrees for k = 1, 2, 3, the last two by
+    // rotating the first (one sine and cosine per keypoint instead of three).
+    double dx(int k) const { return k == 1 ? c : k == 2 ? c * kHalf - s * kRoot : c * kHalf + s * kRoot; }
+    double dy(int k) const { return k == 1 ? s : k == 2 ? s * kHalf + c * kRoot : s * kHalf - c * kRoot; }
+
+    static constexpr double kHalf = -0.5, kRoot = 0.86602540378443864676;  // cos and sin of 120 degrees
 };
+
+/** The four points of both keypoints of one SIFT correspondence and the squared threshold of its
+    consistency test for the extra points, set up once per call of the estimator. */
+struct SiftCorrespondence {
+    SiftView v1, v2;       // first and second view
+    double offThreshold2;  // (threshold * sqrt(s1 * s2))^2 for the three extra points
+
+    // Point k of each view: 0 the centre, then the three points at 0, 120, 240 degrees.
+    double x1(int k) const { return v1.px(k); }
+    double y1(int k) const { return v1.py(k); }
+    double x2(int k) const { return v2.px(k); }
+    double y2(int k) const { return v2.py(k); }
+};
+
+/** The view of @p keypoint with its extra points at pointOffset * KeyPoint::size. */
+inline SiftView siftView(const KeyPoint& keypoint, double pointOffset) {
+    SiftView v;
+    v.x = keypoint.pt.x;
+    v.y = keypoint.pt.y;
+    v.l = pointOffset * keypoint.size;
+    const double theta = keypoint.angle * CV_PI / 180.0;
+    v.c = std::cos(theta);
+    v.s = std::sin(theta);
+    return v;
+}
 
 }  // namespace detail
 }  // namespace beem
