@@ -2,10 +2,14 @@
 //
 // The training sets of the search's constants (train and test apart: modules/beem/doc/priors.md).
 // The scene kinds and ranges of the accuracy table's synthetic sets, plus two at N = 100, on scene
-// seeds from 100000 up, which no test, perf test or benchmark uses. Prints BEEM's success and
-// median time per set with the default BEEMParams:
+// seeds from 100000 up, which no test, perf test or benchmark uses. Prints BEEM's success, median
+// time and mean samples drawn (BEEMReport::iterations) per set with the default BEEMParams:
 //
-//   build/samples/beem_search_training
+//   build/samples/beem_search_training [--scale=K] [--settled=S]
+//
+// --scale=K (1 to 12) runs K times the scenes of each set, on the next seeds and a finer grid of
+// rates and shares: a change of a few successes in 360 is then told apart from chance.
+// --settled=S sets BEEMParams::exploitationSettledSamples (0: the paper's exploitation).
 //
 // A constant of the search that is compiled in (SupportDegeneracy's, or the bar of local
 // exploration in beem_search.cpp) is checked by changing it, rebuilding and running this again.
@@ -38,22 +42,38 @@ const TrainingSet kSets[] = {
     {"repeated structure, N=300", beem::SCENE_REPEATED_STRUCTURE, 300, 0.1, 0.2, 0.5, 0.67, 40},
     {"dominant plane, N=100", beem::SCENE_DOMINANT_PLANE, 100, 0.1, 0.3, 0.7, 0.95, 40},
     {"no degeneracy, N=100", beem::SCENE_GENERAL, 100, 0.1, 0.3, 0, 0, 40},
+    // The easy scenes that most calls are (issue #11): where exploitation is most of the cost.
+    {"no degeneracy, N=1000, many inliers", beem::SCENE_GENERAL, 1000, 0.5, 0.9, 0, 0, 20},
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    const CommandLineParser parser(argc, argv, "{help h | | print this help}");
+    const CommandLineParser parser(
+        argc, argv,
+        "{help h | | print this help}"
+        "{scale | 1 | scenes per set, times the default (1 to 12)}"
+        "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
+        parser.printMessage();
         return 0;
+    }
+    // At most 12: the seeds of a set (and its retries, 500 up) stay below the next set's.
+    const int scale = parser.get<int>("scale"), settled = parser.get<int>("settled");
+    if (scale < 1 || scale > 12) {
+        std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
+        return 1;
     }
     setNumThreads(1);
     int allGood = 0, allRuns = 0;
-    std::printf("| training set | success | median ms |\n| --- | ---: | ---: |\n");
+    double allSamples = 0;
+    std::printf("| training set | success | median ms | mean samples |\n| --- | ---: | ---: | ---: |\n");
     for (size_t row = 0; row < sizeof(kSets) / sizeof(kSets[0]); row++) {
-        const TrainingSet& set = kSets[row];
+        TrainingSet set = kSets[row];
+        set.runs *= scale;
         int good = 0;
+        double samples = 0;
         std::vector<double> ms;
         for (int i = 0; i < set.runs; i++) {
             // Rate and share step through their ranges in different orders, as in the accuracy table.
@@ -73,19 +93,24 @@ int main(int argc, char** argv) {
             }
             BEEMParams params;
             params.randomSeed = i;
+            if (settled >= 0) params.exploitationSettledSamples = settled;
             Mat mask;
+            BEEMReport report;
             TickMeter tm;
             tm.start();
-            const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+            const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
             tm.stop();
+            samples += report.iterations;
             ms.push_back(tm.getTimeMilli());
             good += !F.empty() && beem::isSuccess(c, mask);
         }
         std::sort(ms.begin(), ms.end());
-        std::printf("| %s | %d / %d | %.3f |\n", set.name, good, set.runs, ms[ms.size() / 2]);
+        std::printf("| %s | %d / %d | %.3f | %.1f |\n", set.name, good, set.runs, ms[ms.size() / 2],
+                    samples / set.runs);
+        allSamples += samples;
         allGood += good;
         allRuns += set.runs;
     }
-    std::printf("| all | %d / %d | |\n", allGood, allRuns);
+    std::printf("| all | %d / %d | | %.1f |\n", allGood, allRuns, allSamples / allRuns);
     return 0;
 }

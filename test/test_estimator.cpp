@@ -277,13 +277,64 @@ TEST(BEEM_Estimator, restarting_exploitation_on_large_gains_only_keeps_the_inlie
     int labelled = 0;
     for (int label : c.labels) labelled += label != LABEL_OUTLIER;
     for (int s = 0; s < 3; s++) {
-        BEEMParams paper;
+        // Without the settled rule, which would end both runs before most of their small gains.
+        BEEMParams on;
+        on.exploitationSettledSamples = 0;
+        BEEMParams paper = on;
         paper.exploitationRestartGain = 0;
-        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, s);
+        const OnAndOff r = estimateOnAndOff(c, on, paper, s);
         EXPECT_TRUE(r.successOn) << "seed " << s;
         EXPECT_LT(exploitationSamples(r.on), exploitationSamples(r.off)) << "seed " << s;
         // The rule gives up gains under 1% of |S| per run: at most 1% of the labelled inliers.
         EXPECT_GE(r.inliersOn, r.inliersOff - 0.01 * labelled) << "seed " << s;
+    }
+}
+
+TEST(BEEM_Estimator, ending_exploitation_once_settled_keeps_the_inliers) {
+    // Off a plane or a region, a support S that the re-fits of its samples keep returning to is a
+    // fixed point: the rest of I_LO's samples find nothing more, and are not drawn.
+    int labelled = 0, inliersOn = 0, inliersOff = 0, samplesOn = 0, samplesOff = 0;
+    for (int s = 0; s < 6; s++) {
+        const TwoViewCase c =
+            usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0, s % 2 ? 300 : 1000, 500 + s));
+        for (int label : c.labels) labelled += label != LABEL_OUTLIER;
+        BEEMParams paper;
+        paper.exploitationSettledSamples = 0;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, s);
+        EXPECT_TRUE(r.successOn) << "seed " << s;
+        EXPECT_LT(exploitationSamples(r.on), exploitationSamples(r.off)) << "seed " << s;
+        inliersOn += r.inliersOn;
+        inliersOff += r.inliersOff;
+        samplesOn += exploitationSamples(r.on);
+        samplesOff += exploitationSamples(r.off);
+    }
+    EXPECT_LT(3 * samplesOn, 2 * samplesOff) << "exploitation samples with and without the rule";
+    // A run ends within the restart gain of |S|: at most 1% of the labelled inliers.
+    EXPECT_GE(inliersOn, inliersOff - 0.01 * labelled) << "labelled inliers found with and without the rule";
+}
+
+TEST(BEEM_Estimator, ending_exploitation_once_settled_leaves_degenerate_supports_alone) {
+    // On a plane or in one small region S settles as well, but later samples can still leave it:
+    // there the rule does not end the run, and the search is the paper's, sample for sample.
+    for (int s = 0; s < 6; s++) {
+        const double rate = s % 3 == 0 ? 0.2 : s % 3 == 1 ? 0.3 : 0.5;
+        const TwoViewCase c = usableSubset(
+            syntheticScene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, rate, 1.0, 300, 520 + s));
+        BEEMParams paper;
+        paper.exploitationSettledSamples = 0;
+        paper.randomSeed = s;
+        BEEMParams params;
+        params.randomSeed = s;
+        BEEMReport a, b;
+        const Mat Fa = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), params, a);
+        const Mat Fb = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), paper, b);
+        EXPECT_TRUE(a.degenerateSupport) << "seed " << s;
+        EXPECT_EQ(b.iterations, a.iterations) << "seed " << s;
+        EXPECT_EQ(b.bestSupport, a.bestSupport) << "seed " << s;
+        ASSERT_EQ(Fb.empty(), Fa.empty()) << "seed " << s;
+        if (!Fa.empty()) {
+            EXPECT_EQ(0, cvtest::norm(Fa, Fb, NORM_INF)) << "seed " << s;
+        }
     }
 }
 
@@ -477,6 +528,12 @@ TEST(BEEM_API, bad_input_throws_naming_the_argument) {
         p.exploitationRestartGain = gain;
         expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, r, noArray(), p); },
                           "exploitationRestartGain");
+    }
+    for (int settled : {-1, std::numeric_limits<int>::min()}) {
+        p = BEEMParams();
+        p.exploitationSettledSamples = settled;
+        expectThrowNaming([&] { findFundamentalMatBEEM(k1, k2, r, noArray(), p); },
+                          "exploitationSettledSamples");
     }
 }
 

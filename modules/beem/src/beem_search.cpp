@@ -114,7 +114,8 @@ Model BEEMSearch::run(BEEMReport& report) {
     all_.reset(everyone, pin_);
 
     Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement,
-                              params_.exploitSetsOnce, params_.exploitationRestartGain, pointSamples_);
+                              params_.exploitSetsOnce, params_.exploitationRestartGain, pointSamples_,
+                              params_.exploitationSettledSamples, &degeneracy_);
     BEEMTermination termination(n);
     Model best, candidate;
     std::vector<int> sample, members;

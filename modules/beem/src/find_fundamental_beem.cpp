@@ -27,6 +27,7 @@ BEEMParams::BEEMParams()
       exploitSetsOnce(true),
       sweepIfDegenerate(true),
       exploitationRestartGain(0.01),
+      exploitationSettledSamples(3),
       detector(beem::DETECTOR_SIFT) {}
 
 Ptr<beem::RatioPrior> BEEMParams::usedRatioPrior() const {
@@ -100,6 +101,11 @@ void checkParams(const BEEMParams& p) {
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: exploitationRestartGain = %g must be in [0, 1)",
                    p.exploitationRestartGain));
+    if (p.exploitationSettledSamples < 0)
+        CV_Error_(
+            Error::StsOutOfRange,
+            ("findFundamentalMatBEEM: exploitationSettledSamples = %d must be >= 0 (0: the paper's rule)",
+             p.exploitationSettledSamples));
     if (p.detector < beem::DETECTOR_SIFT || p.detector > beem::DETECTOR_AKAZE)
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: detector = %d must be a beem::PriorDetector (DETECTOR_SIFT = 0, "

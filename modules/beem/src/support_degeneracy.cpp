@@ -211,6 +211,9 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
 }
 
 SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
+    // Exploitation tests the set it settles on, and the search then tests S_best, most often that
+    // same set: the second answer is the first.
+    if (assessed_ && support == lastSupport_) return lastShape_;
     SupportShape shape;
     const std::vector<int> members = firstMembers(support, kSubset);
     shape.planarFraction = planarFraction(members);
@@ -218,6 +221,9 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     const double offPlane = (1 - shape.planarFraction) * (double)support.size();
     shape.degenerate =
         shape.planarFraction >= kDegenerateShare || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
+    assessed_ = true;
+    lastSupport_ = support;
+    lastShape_ = shape;
     return shape;
 }
 

@@ -32,7 +32,7 @@ struct SupportShape {
       but for a 1/1000 chance);
     - region: the radius around their median that holds kDegenerateShare of them, over the same
       radius for C; below kRegionSpread they sit in one small region.
-    Deterministic: the same C and support give the same shape. */
+    Deterministic: the same C and support give the same shape (the latest one is remembered). */
 class SupportDegeneracy {
 public:
     /** The share of S_best a plane or a region must hold for the sweep to run. With 70% of the
@@ -62,6 +62,10 @@ private:
     const std::vector<SiftCorrespondence>& corr_;
     double threshold_;
     double allRadius_;
+    // The latest support assessed, and its shape.
+    mutable bool assessed_ = false;
+    mutable std::vector<int> lastSupport_;
+    mutable SupportShape lastShape_;
 };
 
 }  // namespace detail
