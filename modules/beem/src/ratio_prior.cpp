@@ -336,31 +336,41 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
             d1 = 0;
             d2 = 0;
             for (size_t b = 0; b < m; b++) {
-                const double diff = fi[b] - fo[b], mix = a * fi[b] + (1 - a) * fo[b];
-                d1 += weight[b] * diff / mix;
-                d2 -= weight[b] * diff * diff / (mix * mix);
+                const double t = (fi[b] - fo[b]) / (a * fi[b] + (1 - a) * fo[b]);
+                d1 += weight[b] * t;
+                d2 -= weight[b] * t * t;
             }
         };
-        double d1, d2, a;
-        derivatives(0, d1, d2);
-        if (d1 <= 0) {
-            a = 0;
-        } else {
-            derivatives(1, d1, d2);
-            if (d1 >= 0) {
-                a = 1;
-            } else {
-                double lo = 0, hi = 1;
-                a = alpha > 0 && alpha < 1 ? alpha : 0.5;  // the neighbouring stretch's alpha
-                for (int it = 0; it < 60 && hi - lo > 1e-9; it++) {
-                    derivatives(a, d1, d2);
-                    (d1 > 0 ? lo : hi) = a;
-                    double next = d2 < 0 ? a - d1 / d2 : 0.5 * (lo + hi);
-                    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-                    if (std::abs(next - a) < 1e-9) break;
-                    a = next;
+        // Newton from the neighbouring stretch's alpha. An end of [0, 1] is tested only when a step
+        // leaves the interval on its side: the maximum is there when the derivative does not change
+        // sign (4.4 passes over the bins per stretch instead of 6.4 with both ends tested first).
+        double lo = 0, hi = 1, d1, d2;
+        double a = alpha > 0 && alpha < 1 ? alpha : 0.5;
+        bool loTested = false, hiTested = false;
+        for (int it = 0; it < 60 && hi - lo > 1e-9; it++) {
+            derivatives(a, d1, d2);
+            (d1 > 0 ? lo : hi) = a;
+            double next = d2 < 0 ? a - d1 / d2 : 0.5 * (lo + hi);
+            if (next >= 1 && !hiTested) {
+                hiTested = true;
+                double e1, e2;
+                derivatives(1, e1, e2);
+                if (e1 >= 0) {
+                    a = 1;
+                    break;
+                }
+            } else if (next <= 0 && !loTested) {
+                loTested = true;
+                double e1, e2;
+                derivatives(0, e1, e2);
+                if (e1 <= 0) {
+                    a = 0;
+                    break;
                 }
             }
+            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+            if (std::abs(next - a) < 1e-9) break;
+            a = next;
         }
         alpha = a;
         double logLikelihood = 0;
