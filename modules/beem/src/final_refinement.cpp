@@ -102,8 +102,11 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         const double nextCost = sampsonCost(corr, fitted, thr2, next);
         if (!(nextCost < cost)) break;
         // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8,
-        // then 1e-11); once a step gains less than 1e-6 of the cost, the next ones gain less still.
-        const bool converged = cost - nextCost < 1e-6 * cost;
+        // then 1e-11); once a step gains less than 1e-4 of the cost, the next ones gain less still.
+        // On 120 synthetic scenes (seeds from 200000, no test uses them; N = 300-3000, 30-90%
+        // inliers) 1e-4 instead of 1e-6 gave the same inliers and median inlier error to 1e-6 px, in
+        // 21% less time of the refinement: one step fewer.
+        const bool converged = cost - nextCost < 1e-4 * cost;
         F = fitted;
         cost = nextCost;
         inliers.swap(next);

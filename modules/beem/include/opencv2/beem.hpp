@@ -127,7 +127,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** @brief Most iterations minimising the Sampson error of the final rank-2 refit.
 
         They stop earlier
-        once one lowers that error by less than a relative 1e-6. 0 to 1000. Default 5. */
+        once one lowers that error by less than a relative 1e-4. 0 to 1000. Default 5. */
     CV_PROP_RW int refineIterations;
     /** @brief Once P_q = 1, screen each hypothesis with a sequential probability ratio test before
         scoring it on all correspondences.
