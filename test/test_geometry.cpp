@@ -245,10 +245,12 @@ TEST(BEEM_TwoSiftPoints, layout_follows_size_and_angle) {
     Point2d p[4];
     twoSiftPoints(k, 2.625, p);
     EXPECT_EQ(Point2d(100, 50), p[0]);
+    // The direction is computed in single precision, as KeyPoint::angle is given (a float angle
+    // near 360 degrees resolves 3e-5 of a degree): within 1e-6 of the exact one.
     for (int j = 1; j < 4; j++) {
-        EXPECT_NEAR(21.0, cv::norm(p[j] - p[0]), 1e-9);  // l = 2.625 * 8
+        EXPECT_NEAR(21.0, cv::norm(p[j] - p[0]), 21 * 1e-6);  // l = 2.625 * 8
         const double a = std::atan2(p[j].y - 50, p[j].x - 100) * 180 / CV_PI;
-        EXPECT_NEAR(0.0, std::remainder(a - (30 + 120 * (j - 1)), 360.0), 1e-9);
+        EXPECT_NEAR(0.0, std::remainder(a - (30 + 120 * (j - 1)), 360.0), 1e-6 * 180 / CV_PI);
     }
 }
 

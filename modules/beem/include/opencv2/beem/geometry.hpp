@@ -13,7 +13,8 @@ namespace beem {
 /** @brief The four points of a keypoint (Section IV of @cite Goshen2008BEEM): its centre and three
 points at distance l = pointOffset * KeyPoint::size, at the keypoint's angle theta and theta + 120,
 + 240 degrees (OpenCV's angle convention: degrees, y axis down, the descriptor's x axis along
-(cos, sin)).
+(cos, sin)). The direction's cosine and sine are taken in single precision, as the angle is given
+(within 1e-6 of the exact ones).
 @param keypoint the keypoint: KeyPoint::pt, KeyPoint::size (> 0) and KeyPoint::angle (degrees).
 @param pointOffset l in KeyPoint::size units (BEEMParams::pointOffset, default 2.625).
 @param points output: the centre, then the three points in the order of their angles. */
