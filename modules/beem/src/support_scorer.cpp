@@ -40,7 +40,6 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     // Centres only: the other three points are the centre and are never read, so they are not
     // copied (the maxima below are the same either way).
     const int points = centresOnly_ ? 1 : 4;
-    for (int j = 0; j < 4; j++) maxFloat_[j] = maxPixel_[j] = 0;
     for (int k = 0; k < points; k++) {
         fx1_[k].resize(n_);
         fy1_[k].resize(n_);
@@ -48,21 +47,40 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
         fy2_[k].resize(n_);
     }
     fOffThreshold2_.resize(n_);
+    // The maxima in locals and the arrays through plain pointers, so that the loop keeps both in
+    // registers; all sixteen coordinates of a correspondence first, each point by its accessor with
+    // a constant index. (Written per coordinate with the index a loop variable, with the maxima in
+    // members, this constructor took 500 instructions a correspondence on aloe at 1/2 scale.)
+    double maxFloat[4] = {0, 0, 0, 0}, maxPixel[4] = {0, 0, 0, 0};
+    float* out[4][4];
+    for (int k = 0; k < points; k++) {
+        out[k][0] = fx1_[k].data();
+        out[k][1] = fy1_[k].data();
+        out[k][2] = fx2_[k].data();
+        out[k][3] = fy2_[k].data();
+    }
+    const double origin[4] = {centre1_[0], centre1_[1], centre2_[0], centre2_[1]};
     for (int i = 0; i < n_; i++) {
         const SiftCorrespondence& c = corr[i];
-        for (int k = 0; k < points; k++) {
-            fx1_[k][i] = (float)((c.x1(k) - centre1_[0]) * scale_);
-            fy1_[k][i] = (float)((c.y1(k) - centre1_[1]) * scale_);
-            fx2_[k][i] = (float)((c.x2(k) - centre2_[0]) * scale_);
-            fy2_[k][i] = (float)((c.y2(k) - centre2_[1]) * scale_);
-            const float floats[4] = {fx1_[k][i], fy1_[k][i], fx2_[k][i], fy2_[k][i]};
-            const double pixels[4] = {c.x1(k), c.y1(k), c.x2(k), c.y2(k)};
-            for (int j = 0; j < 4; j++) {
-                maxFloat_[j] = std::max(maxFloat_[j], (double)std::abs(floats[j]));
-                maxPixel_[j] = std::max(maxPixel_[j], std::abs(pixels[j]));
-            }
+        double pixels[4][4];
+        for (int k = 0; k < 4; k++) {
+            pixels[k][0] = c.x1(k);
+            pixels[k][1] = c.y1(k);
+            pixels[k][2] = c.x2(k);
+            pixels[k][3] = c.y2(k);
         }
+        for (int k = 0; k < points; k++)
+            for (int j = 0; j < 4; j++) {
+                const float f = (float)((pixels[k][j] - origin[j]) * scale_);
+                out[k][j][i] = f;
+                maxFloat[j] = std::max(maxFloat[j], (double)std::abs(f));
+                maxPixel[j] = std::max(maxPixel[j], std::abs(pixels[k][j]));
+            }
         fOffThreshold2_[i] = (float)(c.offThreshold2 * scale_ * scale_);
+    }
+    for (int j = 0; j < 4; j++) {
+        maxFloat_[j] = maxFloat[j];
+        maxPixel_[j] = maxPixel[j];
     }
     fThr2_ = (float)(thr2_ * scale_ * scale_);
 }
