@@ -354,7 +354,10 @@ TEST(BEEM_SiftSupport, counts_as_isSiftConsistent_does) {
                         const double t2 = (k2.angle + 120.0 * j) * CV_PI / 180;
                         const Point2d x1(k1.pt.x + l1 * std::cos(t1), k1.pt.y + l1 * std::sin(t1));
                         const Point2d x2(k2.pt.x + l2 * std::cos(t2), k2.pt.y + l2 * std::sin(t2));
-                        EXPECT_LT(sampsonDistance(F, x1, x2), 1e-6) << "keypoint " << k << ", point " << j;
+                        // twoSiftPoints takes the direction within 1e-6 of the exact one: a point
+                        // at l from the centre is within 1e-6 l of this one.
+                        EXPECT_LT(sampsonDistance(F, x1, x2), 1e-6 * (1 + l1 + l2))
+                            << "keypoint " << k << ", point " << j;
                     }
             } else if (trial >= 5) {  // the true F, perturbed: supports between all and none
                 for (int k = 0; k < 9; k++) F.val[k] *= 1 + rng.gaussian(3e-5 * (trial - 4) * (trial - 4));
