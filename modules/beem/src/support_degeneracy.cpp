@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 
+#include "normal_matrix.hpp"
 #include "precomp.hpp"
 
 namespace cv {
@@ -56,22 +57,27 @@ NormalizedCentres normalizedCentres(const std::vector<SiftCorrespondence>& corr,
     return p;
 }
 
-// The homography through four correspondences (h33 = 1); false when they do not determine one.
+// The homography through four correspondences; false when they do not determine one (three of
+// them on a line in either view). Each view's first three points, scaled so that they sum to its
+// fourth, are the columns of the matrix that maps the projective basis onto that view; H is the
+// second view's times the inverse of the first's. (A general 8 x 8 solve with full pivoting was a
+// third of the plane test's cost at |S| = 60.)
 bool homographyFromFour(const NormalizedCentres& p, const int idx[4], Eigen::Matrix<double, 9, 1>& h) {
-    Eigen::Matrix<double, 8, 8> A;
-    Eigen::Matrix<double, 8, 1> b;
-    for (int k = 0; k < 4; k++) {
-        const int j = idx[k];
-        const double x = p.x1[j], y = p.y1[j], u = p.x2[j], v = p.y2[j];
-        A.row(2 * k) << x, y, 1, 0, 0, 0, -u * x, -u * y;
-        A.row(2 * k + 1) << 0, 0, 0, x, y, 1, -v * x, -v * y;
-        b(2 * k) = u;
-        b(2 * k + 1) = v;
+    Eigen::Matrix3d basis[2];
+    for (int view = 0; view < 2; view++) {
+        const std::vector<double>& x = view ? p.x2 : p.x1;
+        const std::vector<double>& y = view ? p.y2 : p.y1;
+        Eigen::Matrix3d A;
+        for (int k = 0; k < 3; k++) A.col(k) << x[idx[k]], y[idx[k]], 1;
+        const double det = A.determinant();
+        // Centres at unit RMS distance: three on a line leave a determinant at rounding level.
+        if (!(std::abs(det) > 1e-10)) return false;
+        const Eigen::Vector3d scale = A.inverse() * Eigen::Vector3d(x[idx[3]], y[idx[3]], 1);
+        basis[view] = A * scale.asDiagonal();
     }
-    const Eigen::FullPivLU<Eigen::Matrix<double, 8, 8>> lu(A);
-    if (lu.rank() < 8) return false;
-    h.head<8>() = lu.solve(b);
-    h(8) = 1;
+    const Eigen::Matrix3d H = basis[1] * basis[0].inverse();
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) h(3 * r + c) = H(r, c);
     return h.allFinite();
 }
 
@@ -89,10 +95,10 @@ bool homographyFromMany(const NormalizedCentres& p, const std::vector<int>& idx,
         M.selfadjointView<Eigen::Lower>().rankUpdate(r1);
         M.selfadjointView<Eigen::Lower>().rankUpdate(r2);
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(M.selfadjointView<Eigen::Lower>());
-    if (eig.info() != Eigen::Success) return false;
-    h = eig.eigenvectors().col(0);
-    return h.allFinite();
+    // The smallest eigenvector, as the eight-point fits find theirs (a fraction of the cost of an
+    // eigensolver); false when it is not unique.
+    const Eigen::Matrix<double, 9, 9> full = M.selfadjointView<Eigen::Lower>();
+    return nullSpace(full, 1, &h) && h.allFinite();
 }
 
 // The correspondences that h maps from view 1 to within sqrt(thr2) of view 2 (normalized units).
