@@ -377,8 +377,9 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         for (size_t b = 0; b < m; b++) logLikelihood += weight[b] * std::log(a * fi[b] + (1 - a) * fo[b]);
         return logLikelihood;
     };
-    // Coarse to fine: every eighth stretch, then the two at half the step either side of the best
-    // so far, down to a step of one (12 fits instead of 41).
+    // Coarse to fine, as fitInlierRate's stretch search: every fourth stretch, then the three
+    // either side of the best of those (17 fits instead of 41; on the training warps the same
+    // alpha as the whole grid to 0.001 in mean).
     double bestLogLikelihood = -HUGE_VAL, alpha = 0.5;
     int bestK = -1;
     const auto tryScale = [&](int k) {
@@ -390,12 +391,12 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
             bestK = k;
         }
     };
-    for (int k = 0; k < steps; k += 8) tryScale(k);
-    for (int step = 4; step >= 1 && bestK >= 0; step /= 2) {
-        const int centre = bestK;
+    for (int k = 0; k < steps; k += 4) tryScale(k);
+    const int coarse = bestK;
+    if (coarse >= 0 && steps > 1) {
         alpha = best.alpha;
-        if (centre - step >= 0) tryScale(centre - step);
-        if (centre + step < steps) tryScale(centre + step);
+        for (int k = std::max(0, coarse - 3); k <= std::min(steps - 1, coarse + 3); k++)
+            if (k != coarse) tryScale(k);
     }
     // The CDF residual at the fit, as fitInlierRate reports it. The empirical CDF at the N_R points
     // by counting each ratio at the first point at or above it (the same counts as a search in the
