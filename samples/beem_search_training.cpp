@@ -3,13 +3,19 @@
 // The training sets of the search's constants (train and test apart: modules/beem/doc/priors.md).
 // The scene kinds and ranges of the accuracy table's synthetic sets, plus two at N = 100, on scene
 // seeds from 100000 up, which no test, perf test or benchmark uses. Prints BEEM's success, median
-// time and mean samples drawn (BEEMReport::iterations) per set with the default BEEMParams:
+// time, mean samples drawn (BEEMReport::iterations) and the runs that returned no model, per set
+// with the default BEEMParams:
 //
-//   build/samples/beem_search_training [--scale=K] [--settled=S]
+//   build/samples/beem_search_training [--scale=K] [--settled=S] [--limit=L]
 //
 // --scale=K (1 to 12) runs K times the scenes of each set, on the next seeds and a finer grid of
 // rates and shares: a change of a few successes in 360 is then told apart from chance.
 // --settled=S sets BEEMParams::exploitationSettledSamples (0: the paper's exploitation).
+// --limit=L sets BEEMParams::outlierSupportLimit. With --scale=12, L = 0.0084 (the largest support
+// rate of the learned SIFT P_om) instead of 0.035 lost 20 of 960 runs at N = 100 (4477 against 4457
+// of 4560; "no model" 8 against 13): a partial S_best then reaches P_q = 1 early and is confirmed
+// by global samples instead of being grown by local exploration. 0.02, 0.015 and 0.0126 lost 11,
+// 18 and 24.
 //
 // A constant of the search that is compiled in (SupportDegeneracy's, or the bar of local
 // exploration in beem_search.cpp) is checked by changing it, rebuilding and running this again.
@@ -49,11 +55,11 @@ const TrainingSet kSets[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const CommandLineParser parser(
-        argc, argv,
-        "{help h | | print this help}"
-        "{scale | 1 | scenes per set, times the default (1 to 12)}"
-        "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}");
+    const CommandLineParser parser(argc, argv,
+                                   "{help h | | print this help}"
+                                   "{scale | 1 | scenes per set, times the default (1 to 12)}"
+                                   "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}"
+                                   "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
         parser.printMessage();
@@ -61,18 +67,21 @@ int main(int argc, char** argv) {
     }
     // At most 12: the seeds of a set (and its retries, 500 up) stay below the next set's.
     const int scale = parser.get<int>("scale"), settled = parser.get<int>("settled");
+    const double limit = parser.get<double>("limit");
     if (scale < 1 || scale > 12) {
         std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
         return 1;
     }
     setNumThreads(1);
-    int allGood = 0, allRuns = 0;
+    int allGood = 0, allRuns = 0, allEmpty = 0;
     double allSamples = 0;
-    std::printf("| training set | success | median ms | mean samples |\n| --- | ---: | ---: | ---: |\n");
+    std::printf(
+        "| training set | success | no model | median ms | mean samples |\n| --- | ---: | ---: | ---: | ---: "
+        "|\n");
     for (size_t row = 0; row < sizeof(kSets) / sizeof(kSets[0]); row++) {
         TrainingSet set = kSets[row];
         set.runs *= scale;
-        int good = 0;
+        int good = 0, empty = 0;
         double samples = 0;
         std::vector<double> ms;
         for (int i = 0; i < set.runs; i++) {
@@ -94,6 +103,7 @@ int main(int argc, char** argv) {
             BEEMParams params;
             params.randomSeed = i;
             if (settled >= 0) params.exploitationSettledSamples = settled;
+            if (limit >= 0) params.outlierSupportLimit = limit;
             Mat mask;
             BEEMReport report;
             TickMeter tm;
@@ -103,14 +113,16 @@ int main(int argc, char** argv) {
             samples += report.iterations;
             ms.push_back(tm.getTimeMilli());
             good += !F.empty() && beem::isSuccess(c, mask);
+            empty += F.empty();
         }
         std::sort(ms.begin(), ms.end());
-        std::printf("| %s | %d / %d | %.3f | %.1f |\n", set.name, good, set.runs, ms[ms.size() / 2],
-                    samples / set.runs);
+        std::printf("| %s | %d / %d | %d | %.3f | %.1f |\n", set.name, good, set.runs, empty,
+                    ms[ms.size() / 2], samples / set.runs);
         allSamples += samples;
         allGood += good;
+        allEmpty += empty;
         allRuns += set.runs;
     }
-    std::printf("| all | %d / %d | | %.1f |\n", allGood, allRuns, allSamples / allRuns);
+    std::printf("| all | %d / %d | %d | | %.1f |\n", allGood, allRuns, allEmpty, allSamples / allRuns);
     return 0;
 }

@@ -29,6 +29,37 @@ double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
     return cost;
 }
 
+// One round's pass over all centres at F: the truncated Sampson cost, the centres within the
+// threshold (written to @p inliers), and the Sampson-weighted normal matrix of those centres in the
+// normalization t1, t2, from which the next round's model is fitted. The weights come from the
+// gradients the cost has just computed: one pass per round instead of a cost pass, a weight pass
+// and the eight-point fit's own passes over a copy of the inliers (on aloe at 1/2 scale, |C| = 3170,
+// the refinement's instructions -45%).
+double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& F, double thr2,
+                    const Normalization& t1, const Normalization& t2, std::vector<int>& inliers,
+                    EpipolarMoments& moments) {
+    inliers.clear();
+    moments = EpipolarMoments();
+    double cost = 0;
+    for (int i = 0; i < (int)corr.size(); i++) {
+        const SiftCorrespondence& c = corr[i];
+        double g;
+        const double r = epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
+        const double e = g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
+        if (e <= thr2) {
+            inliers.push_back(i);
+            // Weighting the algebraic residual by the inverse squared gradient norm makes the
+            // least-squares cost of the next fit the Sampson error.
+            moments.add((c.x1(0) - t1.cx) * t1.s, (c.y1(0) - t1.cy) * t1.s, (c.x2(0) - t2.cx) * t2.s,
+                        (c.y2(0) - t2.cy) * t2.s, g > 0 ? 1.0 / g : 0.0);
+            cost += e;
+        } else {
+            cost += thr2;
+        }
+    }
+    return cost;
+}
+
 // A support from which the centres alone give a well-posed fit, when it is not degenerate: eight
 // times the eight-point minimum.
 const size_t kWellPosedSupport = 64;
@@ -51,31 +82,11 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     // Sized once for the largest fit: at |C| = 8261 the buffers grown by push_back were a quarter
     // of a call's fresh memory, whose first touch (page faults) costs more time than the arithmetic.
     std::vector<PointPair> pts;
-    std::vector<double> weights;
-    pts.reserve(fourPointFit ? std::max(corr.size(), 4 * support.size()) : corr.size());
-    weights.reserve(corr.size());
-    auto fitOn = [&](const std::vector<int>& set, const Eigen::Matrix3d* previous, Eigen::Matrix3d& out) {
-        pts.clear();
-        weights.clear();
-        for (int i : set) {
-            const SiftCorrespondence& c = corr[i];
-            pts.emplace_back(c.x1(0), c.y1(0), c.x2(0), c.y2(0));
-            const PointPair& p = pts.back();
-            double w = 1.0;
-            if (previous) {
-                // Weighting the algebraic residual by the inverse squared gradient norm of the
-                // previous model makes the least-squares cost the Sampson error.
-                const Eigen::Matrix3d& G = *previous;
-                const Eigen::Vector3d x1(p[0], p[1], 1), x2(p[2], p[3], 1);
-                const Eigen::Vector3d l2 = G * x1, l1 = G.transpose() * x2;
-                const double g = l2.head<2>().squaredNorm() + l1.head<2>().squaredNorm();
-                w = g > 0 ? 1.0 / g : 0.0;
-            }
-            weights.push_back(w);
-        }
-        return fundamental8pt(pts.data(), previous ? weights.data() : nullptr, (int)pts.size(), true, out) ==
-               1;
-    };
+    pts.reserve(fourPointFit ? 4 * support.size() : support.size());
+    for (int i : support) pts.emplace_back(corr[i].x1(0), corr[i].y1(0), corr[i].x2(0), corr[i].y2(0));
+    // The rounds of least squares share the normalization of the search's support.
+    Normalization t1, t2;
+    const bool normalized = computeNormalizations(pts.data(), nullptr, (int)pts.size(), t1, t2);
 
     F = rank2(start);
     double cost = sampsonCost(corr, F, thr2, inliers);
@@ -88,7 +99,8 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         inliers.swap(set);
     };
     Eigen::Matrix3d fitted;
-    if (support.size() >= 8 && fitOn(support, nullptr, fitted)) keepIfCheaper(fitted);
+    if (support.size() >= 8 && fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1)
+        keepIfCheaper(fitted);
     if (fourPointFit) {
         pts.clear();
         for (int i : support)
@@ -96,10 +108,13 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
                 pts.emplace_back(corr[i].x1(k), corr[i].y1(k), corr[i].x2(k), corr[i].y2(k));
         if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
     }
+    if (!normalized || iterations <= 0 || inliers.size() < 8) return F.allFinite() && F.norm() > 0;
+    EpipolarMoments moments, nextMoments;
+    weightedPass(corr, F, thr2, t1, t2, inliers, moments);
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
-        if (!fitOn(inliers, &F, fitted)) break;
-        const double nextCost = sampsonCost(corr, fitted, thr2, next);
+        if (fundamentalFromNormalMatrix(moments.normalMatrix(), t1, t2, true, fitted) != 1) break;
+        const double nextCost = weightedPass(corr, fitted, thr2, t1, t2, next, nextMoments);
         if (!(nextCost < cost)) break;
         // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8,
         // then 1e-11); once a step gains less than 1e-4 of the cost, the next ones gain less still.
@@ -110,6 +125,7 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         F = fitted;
         cost = nextCost;
         inliers.swap(next);
+        std::swap(moments, nextMoments);
         if (converged) break;
     }
     return F.allFinite() && F.norm() > 0;

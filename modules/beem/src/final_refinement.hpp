@@ -17,11 +17,11 @@ namespace detail {
     member (the only well-posed one when the support is small or clustered, as it is at low inlier
     rates; left out when the support has 64 members or more and is @p wellSpread, not degenerate, and
     always left out without @p siftPoints: point correspondences have no extra points). The start
-   with the lowest truncated Sampson cost over all centres is kept, then at most @p iterations rounds of
-   Sampson-weighted least squares (IRLS) on the centres within
-    @p threshold, the inlier set being re-evaluated after each round; they stop when a round does
-    not lower the cost, or lowers it by less than a relative 1e-6. Returns false when no
-    rank-2 model could be fitted. @p inliers: indices into @p corr. */
+    with the lowest truncated Sampson cost over all centres is kept, then at most @p iterations
+    rounds of Sampson-weighted least squares (IRLS) on the centres within @p threshold, in the
+    normalization of the centres of @p support, the inlier set being re-evaluated after each round;
+    they stop when a round does not lower the cost, or lowers it by less than a relative 1e-4.
+    Returns false when no rank-2 model could be fitted. @p inliers: indices into @p corr. */
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
                       Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints = true);
