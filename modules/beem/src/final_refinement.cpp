@@ -33,8 +33,8 @@ double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
 // threshold (written to @p inliers), and the Sampson-weighted normal matrix of those centres in the
 // normalization t1, t2, from which the next round's model is fitted. The weights come from the
 // gradients the cost has just computed: one pass per round instead of a cost pass, a weight pass
-// and the eight-point fit's own passes over a copy of the inliers (on aloe at 1/2 scale, |C| = 3170,
-// the refinement's instructions -45%).
+// and the eight-point fit's own passes over a copy of the inliers (aloe at 1/2 scale, |C| = 3170:
+// the refinement's median time 0.42 -> 0.30 ms, its instructions -15%).
 double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& F, double thr2,
                     const Normalization& t1, const Normalization& t2, std::vector<int>& inliers,
                     EpipolarMoments& moments) {
