@@ -29,6 +29,15 @@ double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
     return cost;
 }
 
+// Adds centre c to the normal matrix of the next fit, weighted by 1 / g, g the squared gradient
+// norm of the current model at c: weighting the algebraic residual so makes the least-squares cost
+// of the next fit the Sampson error.
+void addWeighted(const SiftCorrespondence& c, double g, const Normalization& t1, const Normalization& t2,
+                 EpipolarMoments& moments) {
+    moments.add((c.x1(0) - t1.cx) * t1.s, (c.y1(0) - t1.cy) * t1.s, (c.x2(0) - t2.cx) * t2.s,
+                (c.y2(0) - t2.cy) * t2.s, g > 0 ? 1.0 / g : 0.0);
+}
+
 // One round's pass over all centres at F: the truncated Sampson cost, the centres within the
 // threshold (written to @p inliers), and the Sampson-weighted normal matrix of those centres in the
 // normalization t1, t2, from which the next round's model is fitted. The weights come from the
@@ -48,10 +57,7 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
         const double e = g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
         if (e <= thr2) {
             inliers.push_back(i);
-            // Weighting the algebraic residual by the inverse squared gradient norm makes the
-            // least-squares cost of the next fit the Sampson error.
-            moments.add((c.x1(0) - t1.cx) * t1.s, (c.y1(0) - t1.cy) * t1.s, (c.x2(0) - t2.cx) * t2.s,
-                        (c.y2(0) - t2.cy) * t2.s, g > 0 ? 1.0 / g : 0.0);
+            addWeighted(c, g, t1, t2, moments);
             cost += e;
         } else {
             cost += thr2;
@@ -109,8 +115,14 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
     }
     if (!normalized || iterations <= 0 || inliers.size() < 8) return F.allFinite() && F.norm() > 0;
+    // The first round's normal matrix, from the inliers of the chosen start.
     EpipolarMoments moments, nextMoments;
-    weightedPass(corr, F, thr2, t1, t2, inliers, moments);
+    for (int i : inliers) {
+        const SiftCorrespondence& c = corr[i];
+        double g;
+        epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
+        addWeighted(c, g, t1, t2, moments);
+    }
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
         if (fundamentalFromNormalMatrix(moments.normalMatrix(), t1, t2, true, fitted) != 1) break;

@@ -301,9 +301,13 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     std::vector<float> used = ratiosUsed(ratios, ratioThreshold);
     InlierRateFit best;
     if (used.empty()) return best;
-    // The ratios binned at 1/250 of the threshold (0.0032 at 0.8, under the smallest KDE bandwidth,
-    // 0.005): the likelihood costs the same for any number of correspondences.
-    const int bins = 250;
+    // The ratios binned at 1/125 of the threshold (0.0064 at 0.8, near the smallest KDE bandwidth,
+    // 0.005): the likelihood costs the same for any number of correspondences. On the training warps
+    // (beem_learn_prior --evaluate) 125 bins gave the errors of 250 to 0.001 (sharp 0.036 against
+    // 0.035, degraded 0.059 / 0.060, tilted 0.227 / 0.228, tilted and degraded 0.110 / 0.109, real
+    // pairs 0.059 / 0.060; unrelated pairs' mean alpha-hat 0.017 / 0.015) with about 2/3 of the fit's
+    // instructions (N = 300 and |C| = 3170).
+    const int bins = 125;
     std::vector<double> count(bins, 0.0);
     for (float r : used) count[std::min(bins - 1, (int)(r / ratioThreshold * bins))] += 1;
     std::vector<double> center, weight;
