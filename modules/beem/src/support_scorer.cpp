@@ -245,14 +245,11 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
     unsigned char ok[kBlock];
     // Later blocks follow the one before; the first follows the caller's guess (or the bar: a
     // support that matters exceeds it).
-    bool dense = 3 * std::max(bar, expected) >= n_;
+    bool dense = kDenseShare * std::max(bar, expected) >= n_;
     for (int start = 0; start < n_; start += kBlock) {
         const int size = std::min(kBlock, n_ - start);
-        // The centres that passed in a block choose how the next one is tested: all four points at
-        // once from a third on, where the single-precision pass over all of them costs less than
-        // the double-precision test of three points for each centre that passed (measured: 6%
-        // faster at N = 10000 than from a half on, 2.5% at N = 300).
-        dense = 3 * verdicts(f, model, start, size, dense, ok) >= size;
+        // The centres that passed in a block choose how the next one is tested (kDenseShare).
+        dense = kDenseShare * verdicts(f, model, start, size, dense, ok) >= size;
         if (out) {
             for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
                 out[count] = start + j;
@@ -285,7 +282,7 @@ bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, dou
     bool dense = false;
     for (int start = 0; start < n_; start += block) {
         const int size = std::min(block, n_ - start);
-        dense = 3 * verdicts(f, model, start, size, dense, ok) >= size;
+        dense = kDenseShare * verdicts(f, model, start, size, dense, ok) >= size;
         for (int j = 0; j < size; j++) {
             evidence += ok[j] ? consistentWeight : inconsistentWeight;
             if (evidence >= logA) return false;

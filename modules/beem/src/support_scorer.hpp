@@ -61,6 +61,14 @@ private:
     bool extraPointsConsistent(const double* f, int i) const;
 
     static const int kBlock = 64;
+    // A block is tested densely (all four points in single precision at once) when at least
+    // 1 / kDenseShare of the block before passed: from there on that pass costs less than the
+    // double-precision test of the three other points of each centre that passed. Interleaved
+    // against a third (the earlier choice) on the benchmark grid's scenes (N = 300-10000, 10-70%
+    // inliers), an eighth gave a lower median time in every cell, 4% over the grid and up to 13% at
+    // N = 10000 with 20% inliers; a twelfth and a sixteenth were within 0.5% of it, a fifth 2%
+    // slower. The verdicts are the same either way.
+    static const int kDenseShare = 8;
     const std::vector<SiftCorrespondence>& corr_;  // outlives the scorer
     int n_;
     double thr2_;
