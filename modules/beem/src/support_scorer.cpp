@@ -13,6 +13,52 @@ namespace detail {
 // C++11 needs the definition of a static member that is bound to a reference (std::min below).
 const int SupportScorer::kBlock;
 
+namespace {
+// The coordinates of the first Points points (1 or 4) of every correspondence in the float frame
+// x~ = (x - origin) * scale, their largest magnitudes, and the extra points' thresholds in that
+// frame. The extra points are computed from each SiftView with the operations of SiftView::px and
+// py (hence the same values), written out so that no branch on the point index is left: through
+// the accessors the constructor took 358 instructions a correspondence on aloe at 1/2 scale,
+// written out 233 (memset of the arrays included).
+template <int Points>
+void fillFloatFrame(const std::vector<SiftCorrespondence>& corr, const double origin[4], double scale,
+                    float* const out[4][4], float* offThreshold2, float maxFloat[4]) {
+    float m[4] = {0, 0, 0, 0};
+    const int n = (int)corr.size();
+    for (int i = 0; i < n; i++) {
+        const SiftCorrespondence& c = corr[i];
+        const SiftView* views[2] = {&c.v1, &c.v2};
+        for (int v = 0; v < 2; v++) {
+            const SiftView& w = *views[v];
+            const double ox = origin[2 * v], oy = origin[2 * v + 1];
+            float fx = (float)((w.x - ox) * scale), fy = (float)((w.y - oy) * scale);
+            out[0][2 * v][i] = fx;
+            out[0][2 * v + 1][i] = fy;
+            float mx = std::abs(fx), my = std::abs(fy);
+            if (Points == 4) {
+                // SiftView::px and py for k = 1, 2, 3, with the same operations.
+                const double dx[3] = {w.c, w.c * SiftView::kHalf - w.s * SiftView::kRoot,
+                                      w.c * SiftView::kHalf + w.s * SiftView::kRoot};
+                const double dy[3] = {w.s, w.s * SiftView::kHalf + w.c * SiftView::kRoot,
+                                      w.s * SiftView::kHalf - w.c * SiftView::kRoot};
+                for (int k = 1; k < 4; k++) {
+                    fx = (float)((w.x + w.l * dx[k - 1] - ox) * scale);
+                    fy = (float)((w.y + w.l * dy[k - 1] - oy) * scale);
+                    out[k][2 * v][i] = fx;
+                    out[k][2 * v + 1][i] = fy;
+                    mx = std::max(mx, std::abs(fx));
+                    my = std::max(my, std::abs(fy));
+                }
+            }
+            m[2 * v] = std::max(m[2 * v], mx);
+            m[2 * v + 1] = std::max(m[2 * v + 1], my);
+        }
+        offThreshold2[i] = (float)(c.offThreshold2 * scale * scale);
+    }
+    for (int j = 0; j < 4; j++) maxFloat[j] = m[j];
+}
+}  // namespace
+
 SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly)
     : corr_(corr), n_((int)corr.size()), thr2_(threshold * threshold), centresOnly_(centresOnly) {
     // The float frame: the centroid of each view's centres, and one scale for both views (so that
@@ -47,11 +93,6 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
         fy2_[k].resize(n_);
     }
     fOffThreshold2_.resize(n_);
-    // The maxima in locals and the arrays through plain pointers, so that the loop keeps both in
-    // registers; all sixteen coordinates of a correspondence first, each point by its accessor with
-    // a constant index. (Written per coordinate with the index a loop variable, with the maxima in
-    // members, this constructor took 500 instructions a correspondence on aloe at 1/2 scale.)
-    double maxFloat[4] = {0, 0, 0, 0}, maxPixel[4] = {0, 0, 0, 0};
     float* out[4][4];
     for (int k = 0; k < points; k++) {
         out[k][0] = fx1_[k].data();
@@ -60,27 +101,17 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
         out[k][3] = fy2_[k].data();
     }
     const double origin[4] = {centre1_[0], centre1_[1], centre2_[0], centre2_[1]};
-    for (int i = 0; i < n_; i++) {
-        const SiftCorrespondence& c = corr[i];
-        double pixels[4][4];
-        for (int k = 0; k < 4; k++) {
-            pixels[k][0] = c.x1(k);
-            pixels[k][1] = c.y1(k);
-            pixels[k][2] = c.x2(k);
-            pixels[k][3] = c.y2(k);
-        }
-        for (int k = 0; k < points; k++)
-            for (int j = 0; j < 4; j++) {
-                const float f = (float)((pixels[k][j] - origin[j]) * scale_);
-                out[k][j][i] = f;
-                maxFloat[j] = std::max(maxFloat[j], (double)std::abs(f));
-                maxPixel[j] = std::max(maxPixel[j], std::abs(pixels[k][j]));
-            }
-        fOffThreshold2_[i] = (float)(c.offThreshold2 * scale_ * scale_);
-    }
+    float maxFloat[4] = {0, 0, 0, 0};
+    if (centresOnly_)
+        fillFloatFrame<1>(corr, origin, scale_, out, fOffThreshold2_.data(), maxFloat);
+    else
+        fillFloatFrame<4>(corr, origin, scale_, out, fOffThreshold2_.data(), maxFloat);
     for (int j = 0; j < 4; j++) {
         maxFloat_[j] = maxFloat[j];
-        maxPixel_[j] = maxPixel[j];
+        // |x| <= |origin| + |x - origin|, and |x - origin| is |x~| / scale but for the roundings
+        // of x~ (relative 2^-24 and 2^-52): a bound on the largest pixel coordinate, which is all
+        // the error bound of the double-precision margins needs.
+        maxPixel_[j] = std::abs(origin[j]) + maxFloat[j] / scale_ * (1 + 1e-6);
     }
     fThr2_ = (float)(thr2_ * scale_ * scale_);
 }
