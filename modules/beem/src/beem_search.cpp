@@ -51,14 +51,15 @@ int certainSupport(const OutlierSupportDistribution& pom, int n, double limit) {
 
 BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
                        const std::vector<double>& inlierProbability, const BEEMParams& params,
-                       const OutlierSupportDistribution& pom, bool pointSamples)
+                       const OutlierSupportDistribution& pom, bool pointSamples,
+                       std::vector<float>* scorerStorage)
     : corr_(corr),
       pin_(inlierProbability),
       params_(params),
       pom_(pom),
       pointSamples_(pointSamples),
       sampleSize_(pointSamples ? 7 : 2),
-      scorer_(corr, params.threshold, pointSamples),
+      scorer_(corr, params.threshold, pointSamples, scorerStorage),
       degeneracy_(corr, params.threshold) {}
 
 void BEEMSearch::bestUpdated(const Model& best) {

@@ -29,8 +29,10 @@ namespace detail {
     and one other leave F a one-parameter family, so the local sweep cannot leave a plane. */
 class BEEMSearch {
 public:
+    /** @p scorerStorage, when given, holds the scorer's arrays (SupportScorer). */
     BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
-               const BEEMParams& params, const OutlierSupportDistribution& pom, bool pointSamples = false);
+               const BEEMParams& params, const OutlierSupportDistribution& pom, bool pointSamples = false,
+               std::vector<float>* scorerStorage = nullptr);
     /** Returns the best model; fills the search fields of @p report. */
     Model run(BEEMReport& report);
 

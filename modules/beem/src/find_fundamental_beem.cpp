@@ -2,6 +2,7 @@
 #include <cstring>
 
 #include "beem_search.hpp"
+#include "call_workspace.hpp"
 #include "final_refinement.hpp"
 #include "precomp.hpp"
 #include "sift_correspondences.hpp"
@@ -316,7 +317,8 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
         }
         report.priorTime = lap();
 
-        beem::detail::BEEMSearch search(corr, pin, params, *pom, pointSamples);
+        beem::detail::BEEMSearch search(corr, pin, params, *pom, pointSamples,
+                                        &beem::detail::callWorkspace().scorerStorage);
         const beem::detail::Model best = search.run(report);
         report.searchTime = lap();
         Eigen::Matrix3d Fe;
@@ -391,7 +393,8 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     Lap lap;
     bool pointSamples = false;
     for (int i : usedIndex) pointSamples |= !hasSiftPoints(keypoints1[i]) || !hasSiftPoints(keypoints2[i]);
-    std::vector<beem::detail::SiftCorrespondence> corr;
+    static thread_local std::vector<beem::detail::SiftCorrespondence> corr;
+    corr.clear();
     corr.reserve(usedIndex.size());
     for (int i : usedIndex)
         corr.push_back(pointSamples
@@ -424,7 +427,8 @@ Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ra
     const std::vector<int> usedIndex =
         usedCorrespondences(ratios, !ratiosArray.empty(), first, params, fitRatios, report);
     Lap lap;
-    std::vector<beem::detail::SiftCorrespondence> corr;
+    std::vector<beem::detail::SiftCorrespondence>& corr = beem::detail::callWorkspace().correspondences;
+    corr.clear();
     corr.reserve(usedIndex.size());
     for (int i : usedIndex) corr.push_back(makePointCorrespondence(p1[i], p2[i], params.threshold));
     report.pointsTime = lap();

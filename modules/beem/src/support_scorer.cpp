@@ -59,7 +59,8 @@ void fillFloatFrame(const std::vector<SiftCorrespondence>& corr, const double or
 }
 }  // namespace
 
-SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly)
+SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly,
+                             std::vector<float>* storage)
     : corr_(corr), n_((int)corr.size()), thr2_(threshold * threshold), centresOnly_(centresOnly) {
     // The float frame: the centroid of each view's centres, and one scale for both views (so that
     // the gradient, hence the threshold, scales by one factor) that brings the spread to order one.
@@ -86,26 +87,35 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     // Centres only: the other three points are the centre and are never read, so they are not
     // copied (the maxima below are the same either way).
     const int points = centresOnly_ ? 1 : 4;
-    for (int k = 0; k < points; k++) {
-        fx1_[k].resize(n_);
-        fy1_[k].resize(n_);
-        fx2_[k].resize(n_);
-        fy2_[k].resize(n_);
-    }
-    fOffThreshold2_.resize(n_);
+    // One block for all the arrays: the caller's (kept from call to call) or the scorer's own.
+    std::vector<float>& block = storage ? *storage : ownStorage_;
+    block.resize((size_t)(4 * points + 1) * n_);
+    float* next = block.data();
+    const auto take = [&]() -> float* {
+        float* a = next;
+        next += n_;
+        return a;
+    };
     float* out[4][4];
-    for (int k = 0; k < points; k++) {
-        out[k][0] = fx1_[k].data();
-        out[k][1] = fy1_[k].data();
-        out[k][2] = fx2_[k].data();
-        out[k][3] = fy2_[k].data();
+    for (int k = 0; k < points; k++)
+        for (int j = 0; j < 4; j++) out[k][j] = take();
+    for (int k = 0; k < 4; k++) {
+        // Centres only: the other three points are the centre and are never read, so they are not
+        // copied (the maxima are the same either way); their arrays are the centre's.
+        const int from = k < points ? k : 0;
+        fx1_[k] = out[from][0];
+        fy1_[k] = out[from][1];
+        fx2_[k] = out[from][2];
+        fy2_[k] = out[from][3];
     }
+    float* offThreshold2 = take();
+    fOffThreshold2_ = offThreshold2;
     const double origin[4] = {centre1_[0], centre1_[1], centre2_[0], centre2_[1]};
     float maxFloat[4] = {0, 0, 0, 0};
     if (centresOnly_)
-        fillFloatFrame<1>(corr, origin, scale_, out, fOffThreshold2_.data(), maxFloat);
+        fillFloatFrame<1>(corr, origin, scale_, out, offThreshold2, maxFloat);
     else
-        fillFloatFrame<4>(corr, origin, scale_, out, fOffThreshold2_.data(), maxFloat);
+        fillFloatFrame<4>(corr, origin, scale_, out, offThreshold2, maxFloat);
     for (int j = 0; j < 4; j++) {
         maxFloat_[j] = maxFloat[j];
         // |x| <= |origin| + |x - origin|, and |x - origin| is |x~| / scale but for the roundings

@@ -25,8 +25,11 @@ class SupportScorer {
 public:
     /** @p corr must outlive the scorer (the double-precision verdicts read it). With
         @p centresOnly, every correspondence's three other points are its centre (point
-        correspondences), and only the centre is tested. */
-    SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly = false);
+        correspondences), and only the centre is tested. The single-precision arrays are kept in
+        @p storage when given (it must outlive the scorer and not be shared with another one alive),
+        in the scorer's own vector otherwise. */
+    SupportScorer(const std::vector<SiftCorrespondence>& corr, double threshold, bool centresOnly = false,
+                  std::vector<float>* storage = nullptr);
 
     int size() const { return n_; }
     /** Support of F; members written to @p members, in increasing order, when not null. With
@@ -75,7 +78,8 @@ private:
     bool centresOnly_;
     // The single-precision copies, in the frame x~ = (x - centre) * scale_ of each view, and the
     // thresholds in that frame (times scale_^2).
-    std::vector<float> fx1_[4], fy1_[4], fx2_[4], fy2_[4], fOffThreshold2_;
+    std::vector<float> ownStorage_;
+    const float *fx1_[4], *fy1_[4], *fx2_[4], *fy2_[4], *fOffThreshold2_;
     float fThr2_;
     double centre1_[2], centre2_[2], scale_;
     double maxFloat_[4], maxPixel_[4];  // the largest |x1|, |y1|, |x2|, |y2| of all points, in each frame

@@ -317,7 +317,10 @@ negative size, an invalid BEEMParams field) throws cv::Exception naming the argu
 Correspondences that repeat an earlier one (the same keypoints in both images) are left out, and
 the mask gives them their original's value (BEEMReport::duplicates). Every case, with what it gets:
 @ref beem_bad_input. The function is reentrant: calls from several threads at once give the results
-of the same calls one after another.
+of the same calls one after another. Each calling thread keeps its two largest buffers (the four
+points of every usable correspondence and their single-precision copy, 156 bytes a correspondence:
+16 MB at 100000) from call to call until it ends, so that repeated calls do not touch fresh memory
+(page faults cost a call at |C| = 8261 30% of its time).
 
 Keypoints without orientation or size: a correspondence whose keypoint (in either image) has
 KeyPoint::angle < 0 (OpenCV's -1, "not computed") or KeyPoint::size <= 0 has no SIFT points. If any
