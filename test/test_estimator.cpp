@@ -63,6 +63,31 @@ TEST(BEEM_Estimator, deterministic_for_a_fixed_seed_and_leaves_theRNG_alone) {
     EXPECT_EQ(r1.globalExplorations, r2.globalExplorations);
 }
 
+// Each thread keeps the largest buffers of a call for the next one (beem.hpp): what a call leaves
+// there, larger or of the other kind (2-SIFT or point correspondences), must not reach the next.
+TEST(BEEM_Estimator, results_do_not_depend_on_earlier_calls_on_the_thread) {
+    const TwoViewCase small = syntheticScene(SCENE_DOMINANT_PLANE, 0.25, 0.7, 300, 8);
+    const TwoViewCase large = syntheticScene(SCENE_GENERAL, 0.5, 0, 3000, 9);
+    BEEMParams params;
+    params.randomSeed = 5;
+    BEEMReport r1, r2, other;
+    Mat m1, m2, mask;
+    const Mat F1 = findFundamentalMatBEEM(small.keypoints1, small.keypoints2, small.ratios, m1, params, r1);
+    ASSERT_FALSE(F1.empty());
+    EXPECT_FALSE(findFundamentalMatBEEM(large.keypoints1, large.keypoints2, large.ratios, mask, params, other)
+                     .empty());
+    std::vector<Point2f> p1, p2;
+    KeyPoint::convert(large.keypoints1, p1);
+    KeyPoint::convert(large.keypoints2, p2);
+    EXPECT_FALSE(findFundamentalMatBEEM(p1, p2, large.ratios, mask, params, other).empty());
+    const Mat F2 = findFundamentalMatBEEM(small.keypoints1, small.keypoints2, small.ratios, m2, params, r2);
+    ASSERT_FALSE(F2.empty());
+    EXPECT_EQ(0, cvtest::norm(F1, F2, NORM_INF));
+    EXPECT_EQ(0, cvtest::norm(m1, m2, NORM_INF));
+    EXPECT_EQ(r1.iterations, r2.iterations);
+    EXPECT_EQ(r1.inliers, r2.inliers);
+}
+
 TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
     for (int s = 0; s < 3; s++) {
         const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 300, 300 + s);
