@@ -393,7 +393,7 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     Lap lap;
     bool pointSamples = false;
     for (int i : usedIndex) pointSamples |= !hasSiftPoints(keypoints1[i]) || !hasSiftPoints(keypoints2[i]);
-    static thread_local std::vector<beem::detail::SiftCorrespondence> corr;
+    std::vector<beem::detail::SiftCorrespondence>& corr = beem::detail::callWorkspace().correspondences;
     corr.clear();
     corr.reserve(usedIndex.size());
     for (int i : usedIndex)
