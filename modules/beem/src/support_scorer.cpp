@@ -16,10 +16,10 @@ const int SupportScorer::kBlock;
 namespace {
 // The coordinates of the first Points points (1 or 4) of every correspondence in the float frame
 // x~ = (x - origin) * scale, their largest magnitudes, and the extra points' thresholds in that
-// frame. The extra points are computed from each SiftView with the operations of SiftView::px and
-// py (hence the same values), written out so that no branch on the point index is left: through
-// the accessors the constructor took 358 instructions a correspondence on aloe at 1/2 scale,
-// written out 233 (memset of the arrays included).
+// frame. One loop per view with the number of points a template parameter, so that the point
+// index is a constant of the unrolled loops and SiftView's accessors fold, and the maxima kept in
+// floats: the constructor took 233 instructions a correspondence on aloe at 1/2 scale (memset of
+// the arrays included) instead of 358 with a runtime loop over the points.
 template <int Points>
 void fillFloatFrame(const std::vector<SiftCorrespondence>& corr, const double origin[4], double scale,
                     float* const out[4][4], float* offThreshold2, float maxFloat[4]) {
@@ -36,14 +36,9 @@ void fillFloatFrame(const std::vector<SiftCorrespondence>& corr, const double or
             out[0][2 * v + 1][i] = fy;
             float mx = std::abs(fx), my = std::abs(fy);
             if (Points == 4) {
-                // SiftView::px and py for k = 1, 2, 3, with the same operations.
-                const double dx[3] = {w.c, w.c * SiftView::kHalf - w.s * SiftView::kRoot,
-                                      w.c * SiftView::kHalf + w.s * SiftView::kRoot};
-                const double dy[3] = {w.s, w.s * SiftView::kHalf + w.c * SiftView::kRoot,
-                                      w.s * SiftView::kHalf - w.c * SiftView::kRoot};
-                for (int k = 1; k < 4; k++) {
-                    fx = (float)((w.x + w.l * dx[k - 1] - ox) * scale);
-                    fy = (float)((w.y + w.l * dy[k - 1] - oy) * scale);
+                for (int k = 1; k < 4; k++) {  // k a constant of the unrolled loop
+                    fx = (float)((w.px(k) - ox) * scale);
+                    fy = (float)((w.py(k) - oy) * scale);
                     out[k][2 * v][i] = fx;
                     out[k][2 * v + 1][i] = fy;
                     mx = std::max(mx, std::abs(fx));
@@ -84,8 +79,6 @@ SupportScorer::SupportScorer(const std::vector<SiftCorrespondence>& corr, double
     scale_ = spread > 0 && std::isfinite(spread) ? 1.0 / spread : 1.0;
     // Only the single-precision copies are kept; the rare double-precision verdicts read the
     // correspondences themselves (a copy of those too was 7% of a call at |C| = 10000).
-    // Centres only: the other three points are the centre and are never read, so they are not
-    // copied (the maxima below are the same either way).
     const int points = centresOnly_ ? 1 : 4;
     // One block for all the arrays: the caller's (kept from call to call) or the scorer's own.
     std::vector<float>& block = storage ? *storage : ownStorage_;
