@@ -3,6 +3,7 @@
 
 #include "normal_matrix.hpp"
 #include "precomp.hpp"
+#include "support_moments.hpp"
 
 namespace cv {
 namespace beem {
@@ -29,14 +30,10 @@ double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
     return cost;
 }
 
-// Adds centre c to the normal matrix of the next fit, weighted by 1 / g, g the squared gradient
-// norm of the current model at c: weighting the algebraic residual so makes the least-squares cost
-// of the next fit the Sampson error.
-void addWeighted(const SiftCorrespondence& c, double g, const Normalization& t1, const Normalization& t2,
-                 EpipolarMoments& moments) {
-    moments.add((c.x1(0) - t1.cx) * t1.s, (c.y1(0) - t1.cy) * t1.s, (c.x2(0) - t2.cx) * t2.s,
-                (c.y2(0) - t2.cy) * t2.s, g > 0 ? 1.0 / g : 0.0);
-}
+// The weight of centre c in the next fit's normal matrix, g the squared gradient norm of the
+// current model at c: weighting the algebraic residual by 1 / g makes the least-squares cost of the
+// next fit the Sampson error.
+double sampsonWeight(double g) { return g > 0 ? 1.0 / g : 0.0; }
 
 // One round's pass over all centres at F: the truncated Sampson cost, the centres within the
 // threshold (written to @p inliers), and the Sampson-weighted normal matrix of those centres in the
@@ -53,11 +50,10 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
     for (int i = 0; i < (int)corr.size(); i++) {
         const SiftCorrespondence& c = corr[i];
         double g;
-        const double r = epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
-        const double e = g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
+        const double e = sampsonSquared(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
         if (e <= thr2) {
             inliers.push_back(i);
-            addWeighted(c, g, t1, t2, moments);
+            addCentre(moments, c, t1, t2, sampsonWeight(g));
             cost += e;
         } else {
             cost += thr2;
@@ -121,7 +117,7 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         const SiftCorrespondence& c = corr[i];
         double g;
         epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
-        addWeighted(c, g, t1, t2, moments);
+        addCentre(moments, c, t1, t2, sampsonWeight(g));
     }
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {

@@ -32,11 +32,18 @@ inline double epipolarResidual(const Eigen::Matrix3d& F, double x1, double y1, d
     return x2 * a + y2 * b + c;
 }
 
+/** Squared Sampson distance of (x1, y1) <-> (x2, y2) from F (x2^T F x1 = 0), and in @p g the
+    squared gradient norm (epipolarResidual). */
+inline double sampsonSquared(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2,
+                             double& g) {
+    const double r = epipolarResidual(F, x1, y1, x2, y2, g);
+    return g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
+}
+
 /** Squared Sampson distance of (x1, y1) <-> (x2, y2) from F (x2^T F x1 = 0). */
 inline double sampsonSquared(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2) {
     double g;
-    const double r = epipolarResidual(F, x1, y1, x2, y2, g);
-    return g > 0 ? r * r / g : (r == 0 ? 0 : HUGE_VAL);
+    return sampsonSquared(F, x1, y1, x2, y2, g);
 }
 
 /** Whether the squared Sampson distance is at most @p thr2, tested as r^2 <= thr2 * g, without

@@ -8,8 +8,7 @@ namespace beem {
 namespace detail {
 
 void SupportMoments::add(const SiftCorrespondence& c, double weight) {
-    moments_.add((c.x1(0) - t1_.cx) * t1_.s, (c.y1(0) - t1_.cy) * t1_.s, (c.x2(0) - t2_.cx) * t2_.s,
-                 (c.y2(0) - t2_.cy) * t2_.s, weight);
+    addCentre(moments_, c, t1_, t2_, weight);
 }
 
 void SupportMoments::recompute(const std::vector<SiftCorrespondence>& corr) {

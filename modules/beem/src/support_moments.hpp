@@ -11,6 +11,13 @@ namespace cv {
 namespace beem {
 namespace detail {
 
+/** Adds the centre of @p c, normalized by t1 and t2, to @p moments with @p weight. */
+inline void addCentre(EpipolarMoments& moments, const SiftCorrespondence& c, const Normalization& t1,
+                      const Normalization& t2, double weight) {
+    moments.add((c.x1(0) - t1.cx) * t1.s, (c.y1(0) - t1.cy) * t1.s, (c.x2(0) - t2.cx) * t2.s,
+                (c.y2(0) - t2.cy) * t2.s, weight);
+}
+
 /** The normal matrix of the eight-point fit on the centres of a support set, kept up to date as
     the set changes. The supports that exploitation re-fits differ from each other by a few
     correspondences out of |S|, so moving from one to the next costs O(changes) instead of
