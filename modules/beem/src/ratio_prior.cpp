@@ -372,8 +372,12 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
                     break;
                 }
             }
-            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+            // Converged: tested before the bracket, since at the maximum a has just become one of
+            // its ends and a step of rounding size lands on or beyond it (the bisection that then
+            // followed walked back to a in ~20 passes: 5.5 passes a stretch on average at
+            // N = 300, 3.5 with the test first, alpha the same to 1e-8).
             if (std::abs(next - a) < 1e-9) break;
+            if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
             a = next;
         }
         alpha = a;
