@@ -101,18 +101,44 @@ bool homographyFromMany(const NormalizedCentres& p, const std::vector<int>& idx,
     return nullSpace(full, 1, &h) && h.allFinite();
 }
 
-// The correspondences that h maps from view 1 to within sqrt(thr2) of view 2 (normalized units).
-void homographyInliers(const NormalizedCentres& p, const Eigen::Matrix<double, 9, 1>& h, double thr2,
-                       std::vector<int>& inliers) {
-    inliers.clear();
-    for (size_t j = 0; j < p.x1.size(); j++) {
-        const double x = p.x1[j], y = p.y1[j];
-        const double w = h(6) * x + h(7) * y + h(8);
-        if (std::abs(w) < 1e-12) continue;
-        const double du = (h(0) * x + h(1) * y + h(2)) / w - p.x2[j];
-        const double dv = (h(3) * x + h(4) * y + h(5)) / w - p.y2[j];
-        if (du * du + dv * dv <= thr2) inliers.push_back((int)j);
+// Whether h maps correspondence j from view 1 to within sqrt(thr2) of view 2 (normalized units):
+// |p - q w|^2 <= thr2 w^2 for w^2 above 1e-24, the distance test without the division by the third
+// coordinate w, and without a branch, so that a count over all of them vectorises.
+struct HomographyTest {
+    double h[9], thr2;
+    bool operator()(double x, double y, double u, double v) const {
+        const double w = h[6] * x + h[7] * y + h[8];
+        const double du = h[0] * x + h[1] * y + h[2] - u * w;
+        const double dv = h[3] * x + h[4] * y + h[5] - v * w;
+        const double w2 = w * w;
+        return du * du + dv * dv <= thr2 * w2 && w2 > 1e-24;
     }
+};
+
+HomographyTest homographyTest(const Eigen::Matrix<double, 9, 1>& h, double thr2) {
+    HomographyTest t;
+    for (int k = 0; k < 9; k++) t.h[k] = h(k);
+    t.thr2 = thr2;
+    return t;
+}
+
+// The number of correspondences that h maps to within the threshold. Only the count of most
+// samples matters; the indices are collected (homographyInliers) only for a count that beats the
+// best. The count is summed in a double, with which the loop vectorises (an integer sum of the
+// comparisons does not): at |S| = 200 the test with the division and a push_back per inlier was 6%
+// of a call's time.
+size_t homographyInlierCount(const NormalizedCentres& p, const HomographyTest& test) {
+    const double *x1 = p.x1.data(), *y1 = p.y1.data(), *x2 = p.x2.data(), *y2 = p.y2.data();
+    const int m = (int)p.x1.size();
+    double count = 0;
+    for (int j = 0; j < m; j++) count += test(x1[j], y1[j], x2[j], y2[j]) ? 1.0 : 0.0;
+    return (size_t)count;
+}
+
+void homographyInliers(const NormalizedCentres& p, const HomographyTest& test, std::vector<int>& inliers) {
+    inliers.clear();
+    for (size_t j = 0; j < p.x1.size(); j++)
+        if (test(p.x1[j], p.y1[j], p.x2[j], p.y2[j])) inliers.push_back((int)j);
 }
 
 // The largest share of the correspondences whose centres lie within thr1 of one line in view 1 and
@@ -136,6 +162,41 @@ double collinearFraction(const NormalizedCentres& p, double thr1, double thr2, d
         best = std::max(best, count);
     }
     return (double)best / m;
+}
+
+// The k-th smallest of v (from 0; v is reordered): the value std::nth_element gives, by a quickselect
+// whose partitions move each element by two stores and a counted step instead of a branch. On
+// coordinates in random order nth_element's branches go either way: its three selections of 256
+// values, twice a call, were 7% of a call's time at |C| = 250 (70% inliers).
+double kthSmallest(std::vector<double>& v, size_t k) {
+    double* a = v.data();
+    size_t lo = 0, hi = v.size();  // the k-th is in [lo, hi)
+    while (hi - lo > 16) {
+        const double p0 = a[lo], p1 = a[lo + (hi - lo) / 2], p2 = a[hi - 1];
+        const double pivot = std::max(std::min(p0, p1), std::min(std::max(p0, p1), p2));  // median of 3
+        size_t less = lo;  // [lo, less) < pivot <= [less, hi)
+        for (size_t j = lo; j < hi; j++) {
+            const double x = a[j];
+            a[j] = a[less];
+            a[less] = x;
+            less += x < pivot;
+        }
+        if (k < less) {
+            hi = less;
+            continue;
+        }
+        size_t equal = less;  // [less, equal) == pivot < [equal, hi); the pivot is one of them
+        for (size_t j = less; j < hi; j++) {
+            const double x = a[j];
+            a[j] = a[equal];
+            a[equal] = x;
+            equal += !(pivot < x);
+        }
+        if (k < equal) return pivot;
+        lo = equal;
+    }
+    std::nth_element(a + lo, a + k, a + hi);
+    return a[k];
 }
 
 std::vector<int> firstMembers(const std::vector<int>& support, size_t count) {
@@ -164,17 +225,14 @@ double SupportDegeneracy::regionRadius(const std::vector<int>& members) const {
         y[j] = corr_[members[j]].y1(0);
     }
     const size_t mid = members.size() / 2;
-    std::nth_element(x.begin(), x.begin() + mid, x.end());
-    std::nth_element(y.begin(), y.begin() + mid, y.end());
-    const double mx = x[mid], my = y[mid];
+    const double mx = kthSmallest(x, mid), my = kthSmallest(y, mid);
     std::vector<double> d2(members.size());
     for (size_t j = 0; j < members.size(); j++) {
         const double dx = corr_[members[j]].x1(0) - mx, dy = corr_[members[j]].y1(0) - my;
         d2[j] = dx * dx + dy * dy;
     }
     const size_t q = std::min(d2.size() - 1, (size_t)std::ceil(kDegenerateShare * d2.size()) - 1);
-    std::nth_element(d2.begin(), d2.begin() + q, d2.end());
-    return std::sqrt(d2[q]);
+    return std::sqrt(kthSmallest(d2, q));
 }
 
 double SupportDegeneracy::planarFraction(const std::vector<int>& members) const {
@@ -188,7 +246,7 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
     const int samples = (int)std::ceil(std::log(1e-3) / std::log(1 - allPlanar));
     const size_t enough = (size_t)std::ceil(kDegenerateShare * m);
     RNG rng(0x48u + (uint64)m);
-    std::vector<int> inliers, refitted;
+    std::vector<int> inliers;
     size_t best = 0;
     for (int s = 0; s < samples && best < enough; s++) {
         int idx[4];
@@ -202,15 +260,15 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
         }
         Eigen::Matrix<double, 9, 1> h;
         if (!homographyFromFour(p, idx, h)) continue;
-        homographyInliers(p, h, thr2, inliers);
-        if (inliers.size() <= best) continue;
-        best = inliers.size();
+        const HomographyTest test = homographyTest(h, thr2);
+        const size_t count = homographyInlierCount(p, test);
+        if (count <= best) continue;
+        best = count;
         // A four-point homography carries the noise of its points; the fit on all its inliers
         // holds the plane's other members as well.
-        if (homographyFromMany(p, inliers, h)) {
-            homographyInliers(p, h, thr2, refitted);
-            best = std::max(best, refitted.size());
-        }
+        homographyInliers(p, test, inliers);
+        if (homographyFromMany(p, inliers, h))
+            best = std::max(best, homographyInlierCount(p, homographyTest(h, thr2)));
     }
     const double onALine = collinearFraction(p, 2 * threshold_ * p.scale1, thr, kDegenerateShare, rng);
     return std::max((double)best / m, onALine);
