@@ -375,8 +375,16 @@ void expectStopInvariants(const BEEMReport& r, const BEEMParams& params, const s
         // S_best was trusted and neither planar nor in one region: the sweep was skipped.
         EXPECT_EQ(1.0, r.modelQuality) << where;
         EXPECT_FALSE(r.degenerateSupport) << where;
-        EXPECT_LT(r.planarFraction, 0.85) << where;
-        EXPECT_GE((1 - r.planarFraction) * r.bestSupport, 8.0) << where << ": members off the plane";
+        const double offPlane = (1 - r.planarFraction) * r.bestSupport;
+        EXPECT_GE(offPlane, 8.0) << where << ": members off the plane";
+        if (r.planarFraction >= 0.85 && r.sampleKind == BEEMReport::SAMPLE_2SIFT) {
+            // A plane holds most of S_best, but more members lie off it than chance gives a wrong
+            // model.
+            EXPECT_GE(bestModelPom(*params.usedOutlierSupport(), (int)offPlane, r.usedCorrespondences,
+                                   params.outlierSupportLimit),
+                      1.0)
+                << where << ": " << offPlane << " members off the plane";
+        }
         EXPECT_GE(r.supportSpread, 0.3) << where;
     }
     if (!params.sweepIfDegenerate) {
@@ -460,6 +468,31 @@ TEST(BEEM_Estimator, degeneracy_is_reported) {
             }
         }
     }
+}
+
+TEST(BEEM_Estimator, a_plane_with_many_inliers_off_it_is_not_degenerate) {
+    // 88% of 1400 inliers on one plane (as aloe, where 80-86% of the 2800 inliers are within 3 px of
+    // one homography): the other 170 pin F down off the plane, far more than chance gives a wrong
+    // model, so the sweep is skipped; the paper's sweep finds nothing more.
+    int planar = 0, samplesNew = 0, sweepSamples = 0;
+    const int runs = 4;
+    for (int s = 0; s < runs; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_DOMINANT_PLANE, 0.6, 0.88, 3000, 700 + s));
+        BEEMParams paper;
+        paper.sweepIfDegenerate = false;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, s);
+        const std::string where = format("seed %d", s);
+        expectStopInvariants(r.on, BEEMParams(), where);
+        EXPECT_EQ(BEEMReport::STOP_NOT_DEGENERATE, r.on.stopReason) << where;
+        planar += r.on.planarFraction >= 0.85;
+        samplesNew += r.on.iterations;
+        sweepSamples += r.off.usedCorrespondences - r.off.bestSupport;
+        EXPECT_TRUE(r.successOn) << where;
+        EXPECT_TRUE(r.successOff) << where;
+        EXPECT_GE(r.inliersOn, r.inliersOff - 2) << where;
+    }
+    EXPECT_GE(2 * planar, runs) << "runs whose S_best a plane holds 85% of";
+    EXPECT_LT(4 * samplesNew, sweepSamples) << "samples of the new rule, and of the paper's sweep alone";
 }
 
 TEST(BEEM_Estimator, escapes_a_degeneracy_holding_all_but_a_few_inliers) {

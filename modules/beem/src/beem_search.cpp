@@ -60,7 +60,15 @@ BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
       pointSamples_(pointSamples),
       sampleSize_(pointSamples ? 7 : 2),
       scorer_(corr, params.threshold, pointSamples, scorerStorage),
-      degeneracy_(corr, params.threshold) {}
+      degeneracy_(corr, params.threshold, [this](int support) { return supportPom(support); }) {}
+
+double BEEMSearch::supportPom(int support) const {
+    const int n = (int)corr_.size();
+    // Point samples: the support beyond the seven sample members.
+    if (!pointSamples_) return bestModelPom(pom_, support, n, params_.outlierSupportLimit);
+    if (n <= sampleSize_ || support <= sampleSize_) return 0.0;
+    return pom_.supportCdf(support - 1 - sampleSize_, n - sampleSize_, params_.outlierSupportLimit);
+}
 
 void BEEMSearch::bestUpdated(const Model& best) {
     const int n = (int)corr_.size();
@@ -235,12 +243,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         const int bestSize = (int)best.support.size();
         if (bestSize != pomSupport) {
             pomSupport = bestSize;
-            // Point samples: the support beyond the seven sample members.
-            pomOfBest = !pointSamples_ ? bestModelPom(pom_, bestSize, n, params_.outlierSupportLimit)
-                        : n <= sampleSize_ || bestSize <= sampleSize_
-                            ? 0.0
-                            : pom_.supportCdf(bestSize - 1 - sampleSize_, n - sampleSize_,
-                                              params_.outlierSupportLimit);
+            pomOfBest = supportPom(bestSize);
         }
         quality = modelQuality(pomOfBest, report.globalExplorations + report.localExplorations);
         termination.update(updated, quality, (int)best.support.size());

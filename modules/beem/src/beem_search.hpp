@@ -47,6 +47,8 @@ private:
     int drawLocalSample(RNG& rng, int bestSize, double quality, std::vector<int>& sample);
     // The share of @p support that is in S_best.
     double sharedWithBest(const std::vector<int>& support) const;
+    // P_om of a best model with this support: the probability that an outlier model has less.
+    double supportPom(int support) const;
 
     const std::vector<SiftCorrespondence>& corr_;
     const std::vector<double>& pin_;

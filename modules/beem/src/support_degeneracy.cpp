@@ -210,8 +210,9 @@ constexpr double SupportDegeneracy::kRegionSpread;
 const int SupportDegeneracy::kMinOffPlane;
 const int SupportDegeneracy::kSubset;
 
-SupportDegeneracy::SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold)
-    : corr_(corr), threshold_(threshold), allRadius_(0) {
+SupportDegeneracy::SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold,
+                                     std::function<double(int)> pom)
+    : corr_(corr), threshold_(threshold), pom_(std::move(pom)), allRadius_(0) {
     std::vector<int> all(corr.size());
     for (size_t i = 0; i < all.size(); i++) all[i] = (int)i;
     allRadius_ = regionRadius(firstMembers(all, kSubset));
@@ -283,8 +284,8 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     shape.planarFraction = planarFraction(members);
     shape.spread = allRadius_ > 0 ? regionRadius(members) / allRadius_ : 1.0;
     const double offPlane = (1 - shape.planarFraction) * (double)support.size();
-    shape.degenerate =
-        shape.planarFraction >= kDegenerateShare || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
+    const bool planar = shape.planarFraction >= kDegenerateShare && !(pom_ && pom_((int)offPlane) >= 1.0);
+    shape.degenerate = planar || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
     assessed_ = true;
     lastSupport_ = support;
     lastShape_ = shape;

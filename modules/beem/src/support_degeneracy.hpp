@@ -2,6 +2,7 @@
 #ifndef OPENCV_BEEM_SUPPORT_DEGENERACY_HPP
 #define OPENCV_BEEM_SUPPORT_DEGENERACY_HPP
 
+#include <functional>
 #include <vector>
 
 #include "two_sift_points.hpp"
@@ -14,7 +15,7 @@ namespace detail {
 struct SupportShape {
     double planarFraction = 0;  // the largest share of the members one homography explains
     double spread = 1;          // their spread over that of all of C (see SupportDegeneracy)
-    bool degenerate = false;    // planarFraction >= kDegenerateShare, fewer than kMinOffPlane members off
+    bool degenerate = false;    // planar (see SupportDegeneracy), fewer than kMinOffPlane members off
                                 // the plane, or spread < kRegionSpread
 };
 
@@ -32,6 +33,13 @@ struct SupportShape {
       but for a 1/1000 chance);
     - region: the radius around their median that holds kDegenerateShare of them, over the same
       radius for C; below kRegionSpread they sit in one small region.
+    S_best is planar when a plane holds kDegenerateShare of it and its members off the plane are no
+    more than chance could give a wrong model: their P_om (@p pom, the search's P_om of a support of
+    that size) is below 1. Members off the plane that no outlier model could have (P_om = 1) pin F
+    down off the plane themselves. This is a change to the share alone: on aloe at 1/2 scale (2800
+    inliers, 80-86% of them within 3 px of one homography) 2 of 20 seeds measured a share of 0.85
+    and swept 370 samples (4-8 ms instead of 1) with 390 members off the plane, and found 1 inlier
+    more.
     Deterministic: the same C and support give the same shape (the latest one is remembered). */
 class SupportDegeneracy {
 public:
@@ -51,7 +59,9 @@ public:
     static constexpr double kRegionSpread = 0.3;
     static const int kSubset = 256;
 
-    SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold);
+    /** @p pom: P_om of a support of the given size (none: the share alone decides). */
+    SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold,
+                      std::function<double(int)> pom = nullptr);
     SupportShape assess(const std::vector<int>& support) const;
 
 private:
@@ -61,6 +71,7 @@ private:
 
     const std::vector<SiftCorrespondence>& corr_;
     double threshold_;
+    std::function<double(int)> pom_;
     double allRadius_;
     // The latest support assessed, and its shape.
     mutable bool assessed_ = false;

@@ -159,9 +159,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         of S_best plus one correspondence from outside it) have not changed S_best. That sweep is what
         finds the inliers off a plane or off a small region, and it costs |C| hypotheses. With this on,
         it runs only while S_best looks degenerate (a dominant-plane test on the support, as DEGENSAC
-        @cite Chum2005DEGENSAC tests its samples): a homography maps at least 85% of its centres (within
-        twice the threshold) or all but fewer than eight, or 85% of them lie in a region under 0.3 of
-        the radius that holds 85% of C (BEEMReport::planarFraction, BEEMReport::supportSpread). An
+        @cite Chum2005DEGENSAC tests its samples): a homography maps all but fewer than eight of its
+        centres (within twice the threshold), or at least 85% of them and the others are no more than
+        chance gives a wrong model (their P_om, as step 4 of Algorithm 1 computes it for a support,
+        is below 1), or 85% of them lie in a region under 0.3 of the radius that holds 85% of C
+        (BEEMReport::planarFraction, BEEMReport::supportSpread). An
         S_best that is neither is confirmed by global exploration instead, until eq. (1)'s bound for
         2-SIFT samples drawn by P_in (w = the share of the P_in mass that S_best holds), and the search
         ends there (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a change
@@ -277,8 +279,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     /** @brief The radius around their median that holds 85% of S_best's centres (view 1), over the
         same radius for all of C: small when S_best sits in one region. */
     CV_PROP_RW double supportSpread;
-    //! planarFraction >= 0.85, fewer than 8 members off the plane, or supportSpread < 0.3: S_best
-    //! alone may not determine F
+    //! fewer than 8 members off the plane, planarFraction >= 0.85 with no more members off the plane
+    //! than chance gives (P_om < 1), or supportSpread < 0.3: S_best alone may not determine F
     CV_PROP_RW bool degenerateSupport;
     // The time of each stage of the call, in milliseconds (cv::getTickCount).
     CV_PROP_RW double priorTime;   //!< ms: the inlier-rate fit and P_in of every correspondence
