@@ -21,21 +21,33 @@ void WeightedSampler::reset(const std::vector<int>& items, const std::vector<dou
     if (!(sum > 0) || !std::isfinite(sum)) return;  // all weights zero: sample uniformly
     // Every position holds mass 1 of the n scaled weights: its own share, topped up from one item
     // that has more than 1.
-    std::vector<double> scaled(n);
-    std::vector<int> small, large;
+    // Each position goes to the small or the large stack by a counted step, not a branch (the
+    // weights' side of 1 is unpredictable: the branch and the push_backs were most of a reset of
+    // 3170 items, 5% of a call on aloe at 1/2 scale).
+    std::vector<double>& scaled = scaled_;
+    std::vector<int>& small = small_;
+    std::vector<int>& large = large_;
+    scaled.resize(n);
+    small.resize(n);
+    large.resize(n);
+    int smalls = 0, larges = 0;
+    const double toMass = n / sum;
     for (int i = 0; i < n; i++) {
-        scaled[i] = std::max(0.0, weights[items_[i]]) * n / sum;
-        (scaled[i] < 1.0 ? small : large).push_back(i);
+        const double m = std::max(0.0, weights[items_[i]]) * toMass;
+        scaled[i] = m;
+        small[smalls] = i;
+        large[larges] = i;
+        smalls += m < 1.0;
+        larges += !(m < 1.0);
     }
-    while (!small.empty() && !large.empty()) {
-        const int s = small.back(), l = large.back();
-        small.pop_back();
+    while (smalls > 0 && larges > 0) {
+        const int s = small[--smalls], l = large[larges - 1];
         threshold_[s] = (uint64)(scaled[s] * (double)whole);
         alias_[s] = l;
         scaled[l] -= 1.0 - scaled[s];
         if (scaled[l] < 1.0) {
-            large.pop_back();
-            small.push_back(l);
+            larges--;
+            small[smalls++] = l;
         }
     }
     // What is left holds mass 1 up to rounding, and keeps its whole threshold.

@@ -30,6 +30,8 @@ private:
     std::vector<int> alias_;         // this, and replaced by alias_[i] otherwise
     std::vector<unsigned> mark_;     // mark_[position] == epoch_: drawn in the current call
     unsigned epoch_ = 0;
+    std::vector<double> scaled_;  // reset's work: the scaled weights, and Vose's two stacks
+    std::vector<int> small_, large_;
 };
 
 }  // namespace detail
