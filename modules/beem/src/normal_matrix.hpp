@@ -5,6 +5,9 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>  // the closed-form 3x3 solver of closestRank2
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "point_normalization.hpp"
 #include "symmetric_eigenvalues.hpp"
@@ -31,11 +34,27 @@ struct EpipolarMoments {
             for (int b = 0; b < 3; b++) acc[a][b].setZero();
     }
     void add(double u1, double v1, double u2, double v2, double w) {
+        const double m2[6] = {w * u2 * u2, w * u2 * v2, w * v2 * v2, w * u2, w * v2, w};
+#if defined(__SSE2__)
+        // The same products, with each pair of first-view monomials built in a register: GCC builds
+        // Eigen's Vector2d(a, b) of two scalars through the stack, and the 16-byte load of two
+        // 8-byte stores waits for them (store forwarding fails), twice a row: on aloe at 1/2 scale
+        // that wait was a fifth of the final refinement's time.
+        const __m128d m1[3] = {_mm_mul_pd(_mm_set1_pd(u1), _mm_set_pd(v1, u1)), _mm_set_pd(u1, v1 * v1),
+                               _mm_set_pd(1.0, v1)};
+        for (int a = 0; a < 6; a++) {
+            const __m128d s = _mm_set1_pd(m2[a]);
+            for (int b = 0; b < 3; b++) {
+                double* sum = acc[a][b].data();
+                _mm_storeu_pd(sum, _mm_add_pd(_mm_loadu_pd(sum), _mm_mul_pd(s, m1[b])));
+            }
+        }
+#else
         const Eigen::Vector2d m1[3] = {Eigen::Vector2d(u1 * u1, u1 * v1), Eigen::Vector2d(v1 * v1, u1),
                                        Eigen::Vector2d(v1, 1.0)};
-        const double m2[6] = {w * u2 * u2, w * u2 * v2, w * v2 * v2, w * u2, w * v2, w};
         for (int a = 0; a < 6; a++)
             for (int b = 0; b < 3; b++) acc[a][b] += m2[a] * m1[b];
+#endif
     }
     Matrix9d normalMatrix() const {
         // Entry (r, c) is sum number 6 m2 + m1, with m the monomial of X[i] X[j] in the order
