@@ -156,24 +156,26 @@ std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vecto
     // An open-addressing table of the originals seen so far, by key (O(n); the sort it replaces was
     // 8% of a call on aloe at 1/2 scale). Inputs come in index order, so an original is the first
     // of its copies.
+    // A slot holds the key's high half and its index together, in 8 bytes: one cache miss a
+    // lookup, not two, and half the fresh memory of a table of 64-bit keys (same() decides).
+    struct Slot {
+        uint32_t key;
+        int index;
+    };
     size_t size = 16;
     while (size < 2 * n) size *= 2;
-    std::vector<int> slot(size, -1);
-    std::vector<uint64> slotKey(size);
+    std::vector<Slot> slot(size, Slot{0, -1});
     std::vector<int> first(n);
     for (size_t i = 0; i < n; i++) {
         const uint64 h = key(i);
         size_t s = (size_t)(h ^ (h >> 29)) & (size - 1);
         first[i] = (int)i;
-        for (; slot[s] >= 0; s = (s + 1) & (size - 1))
-            if (slotKey[s] == h && same(i, (size_t)slot[s])) {
-                first[i] = slot[s];
+        for (; slot[s].index >= 0; s = (s + 1) & (size - 1))
+            if (slot[s].key == (uint32_t)(h >> 32) && same(i, (size_t)slot[s].index)) {
+                first[i] = slot[s].index;
                 break;
             }
-        if (slot[s] < 0) {
-            slot[s] = (int)i;
-            slotKey[s] = h;
-        }
+        if (slot[s].index < 0) slot[s] = Slot{(uint32_t)(h >> 32), (int)i};
     }
     return first;
 }
