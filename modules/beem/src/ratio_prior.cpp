@@ -1,4 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
+#include <opencv2/core/hal/hal.hpp>
+
 #include "precomp.hpp"
 
 namespace cv {
@@ -176,12 +178,21 @@ void RatioPrior::save(const String& filename) const {
     write(fs);
 }
 
-double RatioPrior::densityFromTable(const std::vector<float>& table, double r) const {
+namespace {
+// Linear interpolation in a density table over [0, 1] (kGridSize entries), kDensityFloor outside.
+// A free function the fit's loops inline (through the member functions, each bin cost a call: a
+// quarter of the fit's instructions).
+inline double tableDensity(const float* table, double r) {
     if (!(r >= 0) || r > 1) return kDensityFloor;
     const double pos = r * (kGridSize - 1);
     const int i = std::min((int)pos, kGridSize - 2);
     const double t = pos - i;
     return std::max(kDensityFloor, (1 - t) * table[i] + t * table[i + 1]);
+}
+}  // namespace
+
+double RatioPrior::densityFromTable(const std::vector<float>& table, double r) const {
+    return tableDensity(table.data(), r);
 }
 
 double RatioPrior::inlierDensity(double r, double scale) const {
@@ -318,7 +329,7 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         }
     const size_t m = center.size();
     const double outMass = std::max(1e-12, outlierCdf(ratioThreshold));
-    std::vector<double> fo(m), fi(m);
+    std::vector<double> fo(m), fi(m), mix(m);
     for (size_t b = 0; b < m; b++) fo[b] = outlierDensity(center[b]) / outMass;
     // The stretches tried: 41 even in log over the prior's range ([0.7, 2.5] for SIFT, chosen on the
     // training warps of the default prior; modules/beem/doc/priors.md).
@@ -335,15 +346,29 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     const auto fitAt = [&](double s, double& alpha) {
         const double inMass = inlierCdf(ratioThreshold, s);
         if (!(inMass > 0)) return -HUGE_VAL;
-        for (size_t b = 0; b < m; b++) fi[b] = inlierDensity(center[b], s) / inMass;
+        // inlierDensity(center[b], s), inline
+        for (size_t b = 0; b < m; b++) fi[b] = tableDensity(inlierTable_.data(), center[b] / s) / s / inMass;
+        // Even and odd bins in two sums each, which the compiler pairs in SSE2 registers (one sum
+        // is a chain of dependent additions: the pass ran at the latency of the division).
         const auto derivatives = [&](double a, double& d1, double& d2) {
-            d1 = 0;
-            d2 = 0;
-            for (size_t b = 0; b < m; b++) {
-                const double t = (fi[b] - fo[b]) / (a * fi[b] + (1 - a) * fo[b]);
-                d1 += weight[b] * t;
-                d2 -= weight[b] * t * t;
+            double s1[2] = {0, 0}, s2[2] = {0, 0};
+            const double* pi = fi.data();
+            const double* po = fo.data();
+            const double* pw = weight.data();
+            size_t b = 0;
+            for (; b + 1 < m; b += 2)
+                for (int l = 0; l < 2; l++) {
+                    const double t = (pi[b + l] - po[b + l]) / (a * pi[b + l] + (1 - a) * po[b + l]);
+                    s1[l] += pw[b + l] * t;
+                    s2[l] -= pw[b + l] * t * t;
+                }
+            for (; b < m; b++) {
+                const double t = (pi[b] - po[b]) / (a * pi[b] + (1 - a) * po[b]);
+                s1[0] += pw[b] * t;
+                s2[0] -= pw[b] * t * t;
             }
+            d1 = s1[0] + s1[1];
+            d2 = s2[0] + s2[1];
         };
         // Newton from the neighbouring stretch's alpha. An end of [0, 1] is tested only when a step
         // leaves the interval on its side: the maximum is there when the derivative does not change
@@ -381,8 +406,12 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
             a = next;
         }
         alpha = a;
+        // The logarithms by OpenCV's vectorised log64f, all bins in one call (std::log one by one
+        // was a quarter of the fit's time).
+        for (size_t b = 0; b < m; b++) mix[b] = a * fi[b] + (1 - a) * fo[b];
+        hal::log64f(mix.data(), mix.data(), (int)m);
         double logLikelihood = 0;
-        for (size_t b = 0; b < m; b++) logLikelihood += weight[b] * std::log(a * fi[b] + (1 - a) * fo[b]);
+        for (size_t b = 0; b < m; b++) logLikelihood += weight[b] * mix[b];
         return logLikelihood;
     };
     // Coarse to fine, as fitInlierRate's stretch search: every fourth stretch, then the three
