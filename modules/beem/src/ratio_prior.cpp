@@ -226,8 +226,14 @@ std::vector<double> RatioPrior::inlierProbabilities(const std::vector<float>& ra
     const double inlierMass = std::max(1e-12, inlierCdf(ratioThreshold, scale));
     const double outlierMass = std::max(1e-12, outlierCdf(ratioThreshold));
     std::vector<double> p(ratios.size());
-    for (size_t i = 0; i < ratios.size(); i++)
-        p[i] = inlierProbability(ratios[i], alpha, scale, inlierMass, outlierMass);
+    // inlierProbability(ratios[i], alpha, scale, inlierMass, outlierMass), with the table lookups
+    // inline (as the fit's).
+    for (size_t i = 0; i < ratios.size(); i++) {
+        const double r = ratios[i];
+        const double fin = tableDensity(inlierTable_.data(), r / scale) / scale / inlierMass * alpha;
+        const double fout = tableDensity(outlierTable_.data(), r) / outlierMass * (1 - alpha);
+        p[i] = fin / (fin + fout);
+    }
     return p;
 }
 
