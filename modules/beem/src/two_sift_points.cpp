@@ -6,6 +6,29 @@
 namespace cv {
 namespace beem {
 
+namespace detail {
+
+void keypointDirections(const std::vector<KeyPoint>& keypoints, const std::vector<int>& indices,
+                        std::vector<float>& c, std::vector<float>& s) {
+    const size_t n = indices.empty() ? keypoints.size() : indices.size();
+    std::vector<float> angle(n);
+    for (size_t j = 0; j < n; j++) angle[j] = keypoints[indices.empty() ? j : (size_t)indices[j]].angle;
+    c.resize(n);
+    s.resize(n);
+    if (n == 0) return;
+    // Unit magnitudes (none given), the outputs written in place.
+    Mat x(1, (int)n, CV_32F, c.data()), y(1, (int)n, CV_32F, s.data());
+    polarToCart(noArray(), Mat(1, (int)n, CV_32F, angle.data()), x, y, true);
+}
+
+SiftView siftView(const KeyPoint& keypoint, double pointOffset) {
+    std::vector<float> c, s;
+    keypointDirections(std::vector<KeyPoint>(1, keypoint), std::vector<int>(), c, s);
+    return siftView(keypoint, pointOffset, c[0], s[0]);
+}
+
+}  // namespace detail
+
 void twoSiftPoints(const KeyPoint& keypoint, double pointOffset, Point2d points[4]) {
     // The estimator's own reading of the points (detail::SiftView), so both give the same values.
     const detail::SiftView v = detail::siftView(keypoint, pointOffset);
