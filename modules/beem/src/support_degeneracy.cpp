@@ -155,11 +155,17 @@ double collinearFraction(const NormalizedCentres& p, double thr1, double thr2, d
                      n2y = p.x2[a] - p.x2[b];
         const double l1 = std::sqrt(n1x * n1x + n1y * n1y), l2 = std::sqrt(n2x * n2x + n2y * n2y);
         if (!(l1 > 0) || !(l2 > 0)) continue;
-        int count = 0;
+        // Summed in a double and without a branch, so that the count vectorises (as the
+        // homography count's).
+        const double *x1 = p.x1.data(), *y1 = p.y1.data(), *x2 = p.x2.data(), *y2 = p.y2.data();
+        const double ax1 = x1[a], ay1 = y1[a], ax2 = x2[a], ay2 = y2[a], e1 = thr1 * l1, e2 = thr2 * l2;
+        double count = 0;
         for (int j = 0; j < m; j++)
-            count += std::abs(n1x * (p.x1[j] - p.x1[a]) + n1y * (p.y1[j] - p.y1[a])) <= thr1 * l1 &&
-                     std::abs(n2x * (p.x2[j] - p.x2[a]) + n2y * (p.y2[j] - p.y2[a])) <= thr2 * l2;
-        best = std::max(best, count);
+            count += (std::abs(n1x * (x1[j] - ax1) + n1y * (y1[j] - ay1)) <= e1) &
+                             (std::abs(n2x * (x2[j] - ax2) + n2y * (y2[j] - ay2)) <= e2)
+                         ? 1.0
+                         : 0.0;
+        best = std::max(best, (int)count);
     }
     return (double)best / m;
 }
