@@ -140,13 +140,15 @@ std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vecto
         // + 0.f: -0 and 0 are the same value, and hash alike.
         const float v[8] = {a.pt.x + 0.f, a.pt.y + 0.f, b.pt.x + 0.f,  b.pt.y + 0.f,
                             a.size + 0.f, b.size + 0.f, a.angle + 0.f, b.angle + 0.f};
-        uint64 h = 1469598103934665603ull;
-        for (float f : v) {
-            uint32_t bits;
-            std::memcpy(&bits, &f, sizeof bits);
-            h = (h ^ bits) * 1099511628211ull;
-        }
-        return h;
+        // The eight floats as four 64-bit words, each multiplied by its own odd constant and the
+        // products combined (independent multiplies; FNV-1a's chain of eight dependent ones was a
+        // sixth of the call's own time outside the estimate), then mixed once more.
+        uint64 w[4];
+        std::memcpy(w, v, sizeof w);
+        uint64 h = (w[0] * 0x9e3779b97f4a7c15ull) ^ (w[1] * 0xc2b2ae3d27d4eb4full) ^
+                   (w[2] * 0x165667b19e3779f9ull) ^ (w[3] * 0xd6e8feb86659fd93ull);
+        h ^= h >> 32;
+        return h * 0x9e3779b97f4a7c15ull;
     };
     const auto same = [&](size_t i, size_t j) {
         const KeyPoint &a = k1[i], &b = k2[i], &c = k1[j], &d = k2[j];
