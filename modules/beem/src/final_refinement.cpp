@@ -49,11 +49,16 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
     double cost = 0;
     for (int i = 0; i < (int)corr.size(); i++) {
         const SiftCorrespondence& c = corr[i];
+        // The Sampson distance r^2 / g through the weight 1 / g that the fit needs anyway: one
+        // division a correspondence instead of two an inlier (the division was a fifth of the
+        // refinement's time on aloe at 1/2 scale).
         double g;
-        const double e = sampsonSquared(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
+        const double r = epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
+        const double w = sampsonWeight(g);
+        const double e = g > 0 ? r * r * w : (r == 0 ? 0 : HUGE_VAL);
         if (e <= thr2) {
             inliers.push_back(i);
-            addCentre(moments, c, t1, t2, sampsonWeight(g));
+            addCentre(moments, c, t1, t2, w);
             cost += e;
         } else {
             cost += thr2;
