@@ -216,10 +216,20 @@ int SupportScorer::verdicts(const double* f, const FloatModel& model, int start,
         // sampsonMargin in doubles, so the centre's is the four points', at a quarter of the work.
         centreBounds(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start], &fy2_[0][start], count, fThr2_,
                      lo, hi);
-        int m = 0;
+        // Without a branch on the float verdict, which goes either way (the branchy loop was 7% of
+        // a points-only call on aloe at 1/2 scale); the few unsure centres go to doubles after.
+        int m = 0, unsure = 0;
         for (int j = 0; j < count; j++) {
-            ok[j] = lo[j] > 0 || (!(hi[j] < 0) && centreConsistent(f, start + j));
+            ok[j] = lo[j] > 0;
             m += ok[j];
+            unsure += !(lo[j] > 0) & !(hi[j] < 0);
+        }
+        if (unsure) {
+            for (int j = 0; j < count; j++)
+                if (!(lo[j] > 0) && !(hi[j] < 0)) {
+                    ok[j] = centreConsistent(f, start + j);
+                    m += ok[j];
+                }
         }
         return m;
     }
