@@ -11,6 +11,17 @@ namespace detail {
 
 namespace {
 
+// The weight of centre c in the next fit's normal matrix, g the squared gradient norm of the
+// current model at c: weighting the algebraic residual by 1 / g makes the least-squares cost of the
+// next fit the Sampson error.
+double sampsonWeight(double g) { return g > 0 ? 1.0 / g : 0.0; }
+
+// The squared Sampson distance r^2 / g through that weight, as r^2 * (1 / g): both passes give the
+// same value, and the weighted pass needs one division a correspondence instead of two an inlier.
+double sampsonThroughWeight(double r, double g) {
+    return g > 0 ? r * r * sampsonWeight(g) : (r == 0 ? 0 : HUGE_VAL);
+}
+
 // Truncated at the threshold (MSAC), so that a refit cannot win by pushing points out of the set;
 // the centres within the threshold are written to @p inliers.
 double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& F, double thr2,
@@ -21,7 +32,9 @@ double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
     double cost = 0;
     for (int i = 0; i < n; i++) {
         const SiftCorrespondence& c = corr[i];
-        const double e = sampsonSquared(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0));
+        double g;
+        const double r = epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
+        const double e = sampsonThroughWeight(r, g);
         inliers[count] = i;  // written without a branch, kept when within the threshold
         count += e <= thr2;
         cost += std::min(thr2, e);
@@ -29,11 +42,6 @@ double sampsonCost(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
     inliers.resize(count);
     return cost;
 }
-
-// The weight of centre c in the next fit's normal matrix, g the squared gradient norm of the
-// current model at c: weighting the algebraic residual by 1 / g makes the least-squares cost of the
-// next fit the Sampson error.
-double sampsonWeight(double g) { return g > 0 ? 1.0 / g : 0.0; }
 
 // One round's pass over all centres at F: the truncated Sampson cost, the centres within the
 // threshold (written to @p inliers), and the Sampson-weighted normal matrix of those centres in the
@@ -49,13 +57,12 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
     double cost = 0;
     for (int i = 0; i < (int)corr.size(); i++) {
         const SiftCorrespondence& c = corr[i];
-        // The Sampson distance r^2 / g through the weight 1 / g that the fit needs anyway: one
-        // division a correspondence instead of two an inlier (the division was a fifth of the
-        // refinement's time on aloe at 1/2 scale).
+        // One division for the weight and the distance (it was a fifth of the refinement's time on
+        // aloe at 1/2 scale when each had its own).
         double g;
         const double r = epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
         const double w = sampsonWeight(g);
-        const double e = g > 0 ? r * r * w : (r == 0 ? 0 : HUGE_VAL);
+        const double e = sampsonThroughWeight(r, g);
         if (e <= thr2) {
             inliers.push_back(i);
             addCentre(moments, c, t1, t2, w);
@@ -97,13 +104,20 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
 
     F = rank2(start);
     double cost = sampsonCost(corr, F, thr2, inliers);
+    // A fitted start is costed by the weighted pass, so that when it is kept (most calls) the
+    // first round's normal matrix comes with its cost: one pass over C fewer (the refinement was
+    // 0.28 ms of 1 on aloe at 1/2 scale).
     std::vector<int> set;
+    EpipolarMoments moments, nextMoments;
+    bool haveMoments = false;
     auto keepIfCheaper = [&](const Eigen::Matrix3d& candidate) {
-        const double c = sampsonCost(corr, candidate, thr2, set);
+        const double c = weightedPass(corr, candidate, thr2, t1, t2, set, nextMoments);
         if (!(c < cost)) return;
         F = candidate;
         cost = c;
         inliers.swap(set);
+        std::swap(moments, nextMoments);
+        haveMoments = true;
     };
     Eigen::Matrix3d fitted;
     if (support.size() >= 8 && fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1)
@@ -116,13 +130,14 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
     }
     if (!normalized || iterations <= 0 || inliers.size() < 8) return F.allFinite() && F.norm() > 0;
-    // The first round's normal matrix, from the inliers of the chosen start.
-    EpipolarMoments moments, nextMoments;
-    for (int i : inliers) {
-        const SiftCorrespondence& c = corr[i];
-        double g;
-        epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
-        addCentre(moments, c, t1, t2, sampsonWeight(g));
+    // The first round's normal matrix, from the inliers of the chosen start (the search's model).
+    if (!haveMoments) {
+        for (int i : inliers) {
+            const SiftCorrespondence& c = corr[i];
+            double g;
+            epipolarResidual(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), g);
+            addCentre(moments, c, t1, t2, sampsonWeight(g));
+        }
     }
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
