@@ -125,6 +125,27 @@ double median(std::vector<double> v) {
 }
 
 // Runs of each method on real pairs: time, success (where labelled) and accepted matches.
+// The key of points-only BEEM in RealRow's maps: cv::findFundamentalMatBEEM on the keypoints'
+// locations and ratios (point samples), as a user with points alone calls it.
+const int kPointsOnly = -1;
+
+beem::MethodRun pointsOnlyRun(const beem::TwoViewCase& c, double threshold, int maxIters, int seed) {
+    std::vector<Point2f> p1, p2;
+    KeyPoint::convert(c.keypoints1, p1);
+    KeyPoint::convert(c.keypoints2, p2);
+    BEEMParams params;
+    params.threshold = threshold;
+    params.maxIterations = maxIters;
+    params.randomSeed = seed;
+    beem::MethodRun run;
+    TickMeter tm;
+    tm.start();
+    run.F = findFundamentalMatBEEM(p1, p2, c.ratios, run.mask, params);
+    tm.stop();
+    run.milliseconds = tm.getTimeMilli();
+    return run;
+}
+
 struct RealRow {
     std::string name;
     int usable = 0;
@@ -289,9 +310,13 @@ int main(int argc, char** argv) {
                 row.usable += (int)c.ratios.size();
                 row.labelled = row.labelled && !c.labels.empty();
                 for (int r = 0; r < runs; r++)
-                    for (size_t k = 0; k < grid.methods.size(); k++) {
-                        const int m = grid.methods[(k + (size_t)r) % grid.methods.size()];
-                        const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
+                    for (size_t k = 0; k <= grid.methods.size(); k++) {
+                        // The methods in rotated order, and points-only BEEM (kPointsOnly) among them.
+                        const size_t slot = (k + (size_t)r) % (grid.methods.size() + 1);
+                        const int m = slot < grid.methods.size() ? grid.methods[slot] : kPointsOnly;
+                        const beem::MethodRun run = m == kPointsOnly
+                                                        ? pointsOnlyRun(c, threshold, maxIters, r)
+                                                        : beem::runMethod(c, m, threshold, maxIters, r);
                         row.times[m].push_back(run.milliseconds);
                         row.accepted[m].push_back(run.mask.empty() ? 0 : countNonZero(run.mask));
                         row.runs[m]++;
@@ -440,6 +465,41 @@ int main(int argc, char** argv) {
                    << formatRatio(median(row.times.at(beem::METHOD_BEEM)),
                                   median(row.times.at(beem::METHOD_USAC_DEFAULT)))
                    << " |";
+            md << "\n";
+        }
+    }
+    if (!realRows.empty()) {
+        md << "\n### Points only\n\nThe same pairs and runs: BEEM on the keypoints' locations and ratios "
+              "alone "
+              "(`findFundamentalMatBEEM(points1, points2, ratios, ...)`, seven-point samples), as a user "
+              "with "
+              "points from another detector or from optical flow calls it, against USAC_DEFAULT of the table "
+              "above.\n\n"
+              "| pair | BEEM, points only | USAC_DEFAULT | BEEM, points only / USAC_DEFAULT |\n"
+              "| --- | ---: | ---: | ---: |\n";
+        for (const RealRow& row : realRows) {
+            md << "| " << row.name << " |";
+            for (int m : {kPointsOnly, (int)beem::METHOD_USAC_DEFAULT}) {
+                if (!row.times.count(m)) {
+                    md << " - |";
+                    continue;
+                }
+                double acc = 0;
+                for (double a : row.accepted.at(m)) acc += a;
+                acc /= std::max<size_t>(1, row.accepted.at(m).size());
+                md << " " << formatMs(median(row.times.at(m)));
+                if (row.labelled)
+                    md << " (" << std::lround(100.0 * row.successes.at(m) / std::max(1, row.runs.at(m)))
+                       << "%)";
+                md << ", " << std::lround(acc) << " |";
+            }
+            if (row.times.count(beem::METHOD_USAC_DEFAULT))
+                md << " "
+                   << formatRatio(median(row.times.at(kPointsOnly)),
+                                  median(row.times.at(beem::METHOD_USAC_DEFAULT)))
+                   << " |";
+            else
+                md << " - |";
             md << "\n";
         }
     }

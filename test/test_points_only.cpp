@@ -254,7 +254,7 @@ TEST(BEEM_PointsOnly, chessboard_rig_as_accurate_as_USAC_DEFAULT) {
     }
     cmp.print("chessboard rig");
     EXPECT_GE(cmp.beemSuccess, cmp.usacSuccess);
-    // Measured: 39 of 39 each, 146.1 labelled inliers per run against 147.0. BEEM counts supporters
+    // Measured: 39 of 39 each, 146.6 labelled inliers per run against 147.0. BEEM counts supporters
     // where USAC_DEFAULT scores residuals (MSAC): on two pairs BEEM's S_best is a few members larger
     // than USAC's but holds 10-20 fewer labelled inliers (it gains as many on another pair).
     EXPECT_GE(cmp.beemInliers, 0.98 * cmp.usacInliers);
