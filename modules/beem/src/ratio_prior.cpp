@@ -352,8 +352,10 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     const auto fitAt = [&](double s, double& alpha) {
         const double inMass = inlierCdf(ratioThreshold, s);
         if (!(inMass > 0)) return -HUGE_VAL;
-        // inlierDensity(center[b], s), inline
-        for (size_t b = 0; b < m; b++) fi[b] = tableDensity(inlierTable_.data(), center[b] / s) / s / inMass;
+        // inlierDensity(center[b], s) / inMass, inline and with the divisions by s and inMass as
+        // multiplications (three divisions a bin were a quarter of a stretch's fit).
+        const double invS = 1 / s, toFi = invS / inMass;
+        for (size_t b = 0; b < m; b++) fi[b] = tableDensity(inlierTable_.data(), center[b] * invS) * toFi;
         // Even and odd bins in two sums each, which the compiler pairs in SSE2 registers (one sum
         // is a chain of dependent additions: the pass ran at the latency of the division).
         const auto derivatives = [&](double a, double& d1, double& d2) {
