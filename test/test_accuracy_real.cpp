@@ -117,16 +117,18 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 }
 
 // The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
-// no fewer runs than the best USAC flag's. Not met (BEEM 29 of 39, USAC_DEFAULT 33), hence disabled;
+// no fewer runs than the best USAC flag's. Not met (BEEM 30 of 39, USAC_DEFAULT 33), hence disabled;
 // run it with --gtest_also_run_disabled_tests. Where the runs are lost (seeds 0-2, the prior of
 // issue #14):
-// - pair 2 (all three seeds): its matches sit in one region and every method's F is 80-93 px off
-//   on the board, and on pair 7 every method's is 1.8-2.0 px off. So 95% (37 runs) is out of reach
+// - pair 2 (all three seeds): its matches sit in one region and every method's F is 72-93 px off
+//   on the board (the ground-truth F fits the matches worse than those: truncated Sampson cost 243
+//   against 235), and on pair 7 every method's is 1.8-2.0 px off. So 95% (37 runs) is out of reach
 //   of every method on this rig.
 // - pair 8 (all three seeds): BEEM's F is 3-7 px off, USAC's within 0.1. BEEM's F has 208
 //   SIFT-consistent matches and the ground-truth F 200: the search finds the larger support it
 //   looks for, on a scene that is almost one plane.
-// - pair 1, seed 0: the search ends on a support of 121 where the other seeds find 130.
+// - pair 1, seed 0: the search ends on a support of 120 where the other seeds find 126-127 (and
+//   USAC_DEFAULT's F has 130 centres within the threshold).
 TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
     const CornerErrors& errors = chessboardCornerErrors();
     const int beemGood = goodRuns(errors.perMethod[METHOD_BEEM]);
