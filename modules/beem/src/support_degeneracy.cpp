@@ -219,9 +219,9 @@ const int SupportDegeneracy::kSubset;
 SupportDegeneracy::SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold,
                                      std::function<double(int)> pom)
     : corr_(corr), threshold_(threshold), pom_(std::move(pom)), allRadius_(0) {
-    std::vector<int> all(corr.size());
-    for (size_t i = 0; i < all.size(); i++) all[i] = (int)i;
-    allRadius_ = regionRadius(firstMembers(all, kSubset));
+    std::vector<int> first(std::min(corr.size(), (size_t)kSubset));  // firstMembers of all of C
+    for (size_t i = 0; i < first.size(); i++) first[i] = (int)i;
+    allRadius_ = regionRadius(first);
 }
 
 double SupportDegeneracy::regionRadius(const std::vector<int>& members) const {
