@@ -254,6 +254,25 @@ TEST(BEEM_TwoSiftPoints, layout_follows_size_and_angle) {
     }
 }
 
+TEST(BEEM_TwoSiftPoints, any_finite_angle_gives_points_at_the_offset) {
+    // Angles outside [0, 360), up to float's largest: the directions stay unit vectors (OpenCV's
+    // polarToCart alone gives infinities from about 1e30 degrees), and 30 + 360 k is 30.
+    for (const float angle : {-330.f, 390.f, 1e7f, 1e30f, -1e30f, 3.4e38f}) {
+        const KeyPoint k(Point2f(100, 50), 8.f, angle);
+        Point2d p[4];
+        twoSiftPoints(k, 2.625, p);
+        for (int j = 1; j < 4; j++) EXPECT_NEAR(21.0, cv::norm(p[j] - p[0]), 21 * 1e-6) << angle;
+    }
+    Point2d a[4], b[4], c[4];
+    twoSiftPoints(KeyPoint(Point2f(100, 50), 8.f, 30.f), 2.625, a);
+    twoSiftPoints(KeyPoint(Point2f(100, 50), 8.f, 390.f), 2.625, b);
+    twoSiftPoints(KeyPoint(Point2f(100, 50), 8.f, -330.f), 2.625, c);
+    for (int j = 0; j < 4; j++) {
+        EXPECT_LT(cv::norm(a[j] - b[j]), 1e-4);
+        EXPECT_LT(cv::norm(a[j] - c[j]), 1e-4);
+    }
+}
+
 TEST(BEEM_TwoSiftPoints, transform_under_a_known_similarity) {
     RNG rng(14);
     for (int trial = 0; trial < 50; trial++) {

@@ -12,7 +12,16 @@ void keypointDirections(const std::vector<KeyPoint>& keypoints, const std::vecto
                         std::vector<float>& c, std::vector<float>& s) {
     const size_t n = indices.empty() ? keypoints.size() : indices.size();
     std::vector<float> angle(n);
-    for (size_t j = 0; j < n; j++) angle[j] = keypoints[indices.empty() ? j : (size_t)indices[j]].angle;
+    for (size_t j = 0; j < n; j++) {
+        float a = keypoints[indices.empty() ? j : (size_t)indices[j]].angle;
+        // polarToCart's range reduction gives infinities for angles of about 1e30 degrees (std::cos
+        // a direction): a finite angle is brought into [0, 360) first (detectors give it already).
+        if (!(a >= 0 && a < 360)) {
+            a = std::fmod(a, 360.f);
+            if (a < 0) a += 360.f;
+        }
+        angle[j] = a;
+    }
     c.resize(n);
     s.resize(n);
     if (n == 0) return;
