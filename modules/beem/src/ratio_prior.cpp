@@ -189,6 +189,15 @@ inline double tableDensity(const float* table, double r) {
     const double t = pos - i;
     return std::max(kDensityFloor, (1 - t) * table[i] + t * table[i + 1]);
 }
+
+// P_in(r) by Bayes' rule from the two density tables, the inlier one stretched by @p scale, each
+// density conditioned by its mass below the ratio threshold.
+inline double posterior(const float* inlierTable, const float* outlierTable, double r, double alpha,
+                        double scale, double inlierMass, double outlierMass) {
+    const double fin = tableDensity(inlierTable, r / scale) / scale / inlierMass * alpha;
+    const double fout = tableDensity(outlierTable, r) / outlierMass * (1 - alpha);
+    return fin / (fin + fout);
+}
 }  // namespace
 
 double RatioPrior::densityFromTable(const std::vector<float>& table, double r) const {
@@ -209,9 +218,7 @@ double RatioPrior::outlierCdf(double r) const { return empiricalCdf(outliers_, o
 
 double RatioPrior::inlierProbability(double r, double alpha, double scale, double inlierMass,
                                      double outlierMass) const {
-    const double fin = inlierDensity(r, scale) / inlierMass * alpha;
-    const double fout = outlierDensity(r) / outlierMass * (1 - alpha);
-    return fin / (fin + fout);
+    return posterior(inlierTable_.data(), outlierTable_.data(), r, alpha, scale, inlierMass, outlierMass);
 }
 
 double RatioPrior::inlierProbability(double r, double alpha, double scale, double ratioThreshold) const {
@@ -226,14 +233,10 @@ std::vector<double> RatioPrior::inlierProbabilities(const std::vector<float>& ra
     const double inlierMass = std::max(1e-12, inlierCdf(ratioThreshold, scale));
     const double outlierMass = std::max(1e-12, outlierCdf(ratioThreshold));
     std::vector<double> p(ratios.size());
-    // inlierProbability(ratios[i], alpha, scale, inlierMass, outlierMass), with the table lookups
-    // inline (as the fit's).
-    for (size_t i = 0; i < ratios.size(); i++) {
-        const double r = ratios[i];
-        const double fin = tableDensity(inlierTable_.data(), r / scale) / scale / inlierMass * alpha;
-        const double fout = tableDensity(outlierTable_.data(), r) / outlierMass * (1 - alpha);
-        p[i] = fin / (fin + fout);
-    }
+    // inlierProbability's posterior, inline here (through the member, each ratio cost a call).
+    for (size_t i = 0; i < ratios.size(); i++)
+        p[i] = posterior(inlierTable_.data(), outlierTable_.data(), ratios[i], alpha, scale, inlierMass,
+                         outlierMass);
     return p;
 }
 
