@@ -398,22 +398,15 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
     bool pointSamples = false;
     for (int i : usedIndex) pointSamples |= !hasSiftPoints(keypoints1[i]) || !hasSiftPoints(keypoints2[i]);
     std::vector<beem::detail::SiftCorrespondence>& corr = beem::detail::callWorkspace().correspondences;
-    corr.clear();
-    corr.reserve(usedIndex.size());
     if (pointSamples) {
+        corr.clear();
+        corr.reserve(usedIndex.size());
         for (int i : usedIndex)
             corr.push_back(makePointCorrespondence(Point2d(keypoints1[i].pt), Point2d(keypoints2[i].pt),
                                                    params.threshold));
     } else {
-        std::vector<float> c1, s1, c2, s2;
-        beem::detail::keypointDirections(keypoints1, usedIndex, c1, s1);
-        beem::detail::keypointDirections(keypoints2, usedIndex, c2, s2);
-        for (size_t j = 0; j < usedIndex.size(); j++) {
-            const int i = usedIndex[j];
-            const float c[2] = {c1[j], c2[j]}, s[2] = {s1[j], s2[j]};
-            corr.push_back(beem::detail::makeSiftCorrespondence(keypoints1[i], keypoints2[i], c, s,
-                                                                params.threshold, params.pointOffset));
-        }
+        beem::detail::makeSiftCorrespondences(keypoints1, keypoints2, usedIndex, params.threshold,
+                                              params.pointOffset, corr);
     }
     report.pointsTime = lap();
     return estimate(corr, usedIndex, first, ratios, fitRatios, true, pointSamples, params, lap, mask, report);

@@ -46,7 +46,16 @@ struct SiftSupport::Impl {
     std::vector<detail::SiftCorrespondence> corr;
     detail::SupportScorer scorer;
     Impl(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2, double threshold, double offset)
-        : corr(detail::makeSiftCorrespondences(k1, k2, threshold, offset)), scorer(corr, threshold) {}
+        : corr(correspondences(k1, k2, threshold, offset)), scorer(corr, threshold) {}
+    static std::vector<detail::SiftCorrespondence> correspondences(const std::vector<KeyPoint>& k1,
+                                                                   const std::vector<KeyPoint>& k2,
+                                                                   double threshold, double offset) {
+        std::vector<int> all(k1.size());
+        for (size_t i = 0; i < all.size(); i++) all[i] = (int)i;
+        std::vector<detail::SiftCorrespondence> c;
+        detail::makeSiftCorrespondences(k1, k2, all, threshold, offset, c);
+        return c;
+    }
 };
 
 SiftSupport::SiftSupport(const std::vector<KeyPoint>& keypoints1, const std::vector<KeyPoint>& keypoints2,

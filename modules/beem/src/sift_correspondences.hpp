@@ -20,19 +20,21 @@ inline SiftCorrespondence makeSiftCorrespondence(const KeyPoint& k1, const KeyPo
     return out;
 }
 
-/** Those of every correspondence k1[i] <-> k2[i]. */
-inline std::vector<SiftCorrespondence> makeSiftCorrespondences(const std::vector<KeyPoint>& k1,
-                                                               const std::vector<KeyPoint>& k2,
-                                                               double threshold, double pointOffset) {
+/** Those of the correspondences k1[i] <-> k2[i] listed in @p indices, in @p out (its earlier content
+    replaced, its memory kept). */
+inline void makeSiftCorrespondences(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2,
+                                    const std::vector<int>& indices, double threshold, double pointOffset,
+                                    std::vector<SiftCorrespondence>& out) {
     std::vector<float> c1, s1, c2, s2;
-    keypointDirections(k1, std::vector<int>(), c1, s1);
-    keypointDirections(k2, std::vector<int>(), c2, s2);
-    std::vector<SiftCorrespondence> out(k1.size());
-    for (size_t i = 0; i < k1.size(); i++) {
-        const float c[2] = {c1[i], c2[i]}, s[2] = {s1[i], s2[i]};
-        out[i] = makeSiftCorrespondence(k1[i], k2[i], c, s, threshold, pointOffset);
+    keypointDirections(k1, indices, c1, s1);
+    keypointDirections(k2, indices, c2, s2);
+    out.clear();
+    out.reserve(indices.size());
+    for (size_t j = 0; j < indices.size(); j++) {
+        const size_t i = (size_t)indices[j];
+        const float c[2] = {c1[j], c2[j]}, s[2] = {s1[j], s2[j]};
+        out.push_back(makeSiftCorrespondence(k1[i], k2[i], c, s, threshold, pointOffset));
     }
-    return out;
 }
 
 }  // namespace detail

@@ -10,10 +10,10 @@ namespace detail {
 
 void keypointDirections(const std::vector<KeyPoint>& keypoints, const std::vector<int>& indices,
                         std::vector<float>& c, std::vector<float>& s) {
-    const size_t n = indices.empty() ? keypoints.size() : indices.size();
+    const size_t n = indices.size();
     std::vector<float> angle(n);
     for (size_t j = 0; j < n; j++) {
-        float a = keypoints[indices.empty() ? j : (size_t)indices[j]].angle;
+        float a = keypoints[(size_t)indices[j]].angle;
         // polarToCart's range reduction gives infinities for angles of about 1e30 degrees (std::cos
         // a direction): a finite angle is brought into [0, 360) first (detectors give it already).
         if (!(a >= 0 && a < 360)) {
@@ -32,7 +32,7 @@ void keypointDirections(const std::vector<KeyPoint>& keypoints, const std::vecto
 
 SiftView siftView(const KeyPoint& keypoint, double pointOffset) {
     std::vector<float> c, s;
-    keypointDirections(std::vector<KeyPoint>(1, keypoint), std::vector<int>(), c, s);
+    keypointDirections(std::vector<KeyPoint>(1, keypoint), std::vector<int>(1, 0), c, s);
     return siftView(keypoint, pointOffset, c[0], s[0]);
 }
 

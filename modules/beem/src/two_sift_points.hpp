@@ -44,7 +44,7 @@ struct SiftCorrespondence {
 };
 
 /** The cosine and sine of the angle (KeyPoint::angle, degrees) of each listed keypoint
-    (@p indices into @p keypoints; all of them when empty), by cv::polarToCart in single precision:
+    (@p indices into @p keypoints), by cv::polarToCart in single precision:
     vectorised, 4 ns a keypoint against 12 for std::cos and std::sin of the float angle (at |C| =
     3170, 0.05 ms of a 1 ms call), within 4e-7 of them (2e-5 px at l = 50 px). One keypoint or many
     give the same values. */
