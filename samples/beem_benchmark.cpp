@@ -154,6 +154,17 @@ struct RealRow {
     std::map<int, int> successes, runs;
 };
 
+// One method's cell of a real pair's row: median ms, (success rate where labelled), mean accepted.
+void writeRealCell(std::ostream& md, const RealRow& row, int m) {
+    double acc = 0;
+    for (double a : row.accepted.at(m)) acc += a;
+    acc /= std::max<size_t>(1, row.accepted.at(m).size());
+    md << " " << formatMs(median(row.times.at(m)));
+    if (row.labelled)
+        md << " (" << std::lround(100.0 * row.successes.at(m) / std::max(1, row.runs.at(m))) << "%)";
+    md << ", " << std::lround(acc) << " |";
+}
+
 // The stage times of BEEM's report, medians over the runs of one grid cell.
 struct ProfileRow {
     int n = 0;
@@ -451,14 +462,7 @@ int main(int argc, char** argv) {
         for (const RealRow& row : realRows) {
             md << "| " << row.name << " | " << row.usable << " |";
             for (int m : grid.methods) {
-                double acc = 0;
-                for (double a : row.accepted.at(m)) acc += a;
-                acc /= std::max<size_t>(1, row.accepted.at(m).size());
-                md << " " << formatMs(median(row.times.at(m)));
-                if (row.labelled)
-                    md << " (" << std::lround(100.0 * row.successes.at(m) / std::max(1, row.runs.at(m)))
-                       << "%)";
-                md << ", " << std::lround(acc) << " |";
+                writeRealCell(md, row, m);
             }
             if (withRatio)
                 md << " "
@@ -484,14 +488,7 @@ int main(int argc, char** argv) {
                     md << " - |";
                     continue;
                 }
-                double acc = 0;
-                for (double a : row.accepted.at(m)) acc += a;
-                acc /= std::max<size_t>(1, row.accepted.at(m).size());
-                md << " " << formatMs(median(row.times.at(m)));
-                if (row.labelled)
-                    md << " (" << std::lround(100.0 * row.successes.at(m) / std::max(1, row.runs.at(m)))
-                       << "%)";
-                md << ", " << std::lround(acc) << " |";
+                writeRealCell(md, row, m);
             }
             if (row.times.count(beem::METHOD_USAC_DEFAULT))
                 md << " "
