@@ -1,0 +1,81 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+//
+// The support count and the sequential test of SupportScorer on correspondences with a known F.
+#include "test_precomp.hpp"
+
+// The scorer is internal to the library (its symbols are hidden): its sources are compiled into
+// the test.
+#include "../src/sampson_margins.cpp"
+#include "../src/support_scorer.cpp"
+
+namespace opencv_test {
+namespace {
+
+using cv::beem::detail::SiftCorrespondence;
+using cv::beem::detail::SupportScorer;
+
+const double kLogA = std::log(1000.0);
+
+// F of a rectified pair whose second view is shifted by @p d rows: x2^T F x1 = y1 - y2 - d.
+Eigen::Matrix3d rowShift(double d) {
+    Eigen::Matrix3d F;
+    F << 0, 0, 0, 0, 0, -1, 0, 1, -d;
+    return F;
+}
+
+// Point correspondences in a 640 x 480 image: the first @p inliers on the rows of rowShift(0),
+// the others with an unrelated second point.
+std::vector<SiftCorrespondence> rectifiedPairs(int n, int inliers, uint64 seed) {
+    RNG rng(seed);
+    std::vector<SiftCorrespondence> corr(n);
+    for (int i = 0; i < n; i++) {
+        SiftCorrespondence& c = corr[i];
+        c.v1.x = rng.uniform(0.0, 640.0);
+        c.v1.y = rng.uniform(0.0, 480.0);
+        c.v2.x = rng.uniform(0.0, 640.0);
+        c.v2.y = i < inliers ? c.v1.y + rng.uniform(-0.5, 0.5) : rng.uniform(0.0, 480.0);
+        c.offThreshold2 = 1;  // l = 0: the extra points are the centre
+    }
+    return corr;
+}
+
+TEST(BEEM_SupportScorer, counts_the_centres_within_the_threshold) {
+    const std::vector<SiftCorrespondence> corr = rectifiedPairs(1000, 200, 1);
+    const SupportScorer scorer(corr, 1.5, true);
+    std::vector<int> members;
+    const int support = scorer.score(rowShift(0), &members);
+    // Every inlier, and the outliers that fall within 1.5 px of their row by chance (|y1 - y2| is
+    // the Sampson distance times sqrt(2) here).
+    int expected = 0;
+    for (const SiftCorrespondence& c : corr) expected += std::abs(c.v1.y - c.v2.y) / std::sqrt(2.0) <= 1.5;
+    EXPECT_EQ(expected, support);
+    EXPECT_EQ((size_t)support, members.size());
+    for (int i = 0; i < 200; i++) EXPECT_TRUE(std::binary_search(members.begin(), members.end(), i)) << i;
+}
+
+TEST(BEEM_SupportScorer, sequential_test_rejects_a_wrong_model_where_it_can) {
+    const std::vector<SiftCorrespondence> corr = rectifiedPairs(1000, 200, 2);
+    const SupportScorer scorer(corr, 1.5, true);
+    // Against a support rate of 20% (the true model's), the test passes the true model and
+    // rejects one 200 rows off, whose support is chance (about 0.9%).
+    EXPECT_TRUE(scorer.sequentialTest(rowShift(0), 0.2, 0.1, kLogA));
+    EXPECT_FALSE(scorer.sequentialTest(rowShift(200), 0.2, 0.1, kLogA));
+    EXPECT_FALSE(scorer.sequentialTest(rowShift(200), 0.05, 0.025, kLogA));
+}
+
+TEST(BEEM_SupportScorer, sequential_test_passes_where_no_count_could_reject) {
+    // At a rate of 0.1%, even 1000 inconsistent correspondences in a row weigh 1000 * log(0.9995 /
+    // 0.999) = 0.5 for "bad", short of log(1000): the test cannot reject and passes the model (as
+    // after a pass over all of C), the wrong one too. The search then scores it.
+    const std::vector<SiftCorrespondence> corr = rectifiedPairs(1000, 200, 3);
+    const SupportScorer scorer(corr, 1.5, true);
+    ASSERT_LT(1000 * std::log((1 - 0.0005) / (1 - 0.001)), kLogA);
+    EXPECT_TRUE(scorer.sequentialTest(rowShift(200), 0.001, 0.0005, kLogA));
+    // A non-finite model is rejected whatever the rate.
+    Eigen::Matrix3d bad = rowShift(0);
+    bad(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_FALSE(scorer.sequentialTest(bad, 0.001, 0.0005, kLogA));
+}
+
+}  // namespace
+}  // namespace opencv_test
