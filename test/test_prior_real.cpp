@@ -24,9 +24,26 @@ double defaultEstimate(const TwoViewCase& c) {
         .alpha;
 }
 
+// alpha-hat with a prior learned from the pair's own labelled matches (its inlier and outlier
+// ratios at or below the threshold, the ambiguous ones left out), fitted on the same matches without
+// a stretch: what a fit of learned densities gives at best on this pair.
+double ownDensitiesEstimate(const LabelledRealCase& l) {
+    const BEEMParams p;
+    std::vector<float> in, out, all;
+    for (size_t i = 0; i < l.c.ratios.size(); i++) {
+        const float r = l.c.ratios[i];
+        if (r > p.ratioThreshold || (!l.ambiguous.empty() && l.ambiguous[i])) continue;
+        all.push_back(r);
+        (l.c.labels[i] != LABEL_OUTLIER ? in : out).push_back(r);
+    }
+    if (in.empty() || out.empty()) return in.empty() ? 0.0 : 1.0;
+    return RatioPrior(in, out).fitInlierRateEM(all, p.ratioThreshold, p.cdfPoints, false).alpha;
+}
+
 struct RateCase {
     std::string name;
     double truth = 0, estimate = 0;
+    double ownDensities = 0;  // ownDensitiesEstimate
 };
 
 std::vector<RateCase> rateCases(bool degraded) {
@@ -36,18 +53,21 @@ std::vector<RateCase> rateCases(bool degraded) {
         r.name = l.name;
         r.truth = l.inlierRate;
         r.estimate = defaultEstimate(l.c);
+        r.ownDensities = ownDensitiesEstimate(l);
         out.push_back(r);
     }
-    std::cout << (degraded ? "Degraded" : "Clean") << " test pairs, alpha (labelled) -> alpha-hat:\n";
+    std::cout << (degraded ? "Degraded" : "Clean")
+              << " test pairs, alpha (labelled) -> alpha-hat (with the pair's own densities):\n";
     for (const RateCase& r : out)
         std::cout << "  " << std::setw(50) << std::left << r.name << std::right << std::fixed
-                  << std::setprecision(3) << r.truth << " -> " << r.estimate << "\n";
+                  << std::setprecision(3) << r.truth << " -> " << r.estimate << " (" << r.ownDensities
+                  << ")\n";
     return out;
 }
 
-double meanError(const std::vector<RateCase>& cases) {
+double meanError(const std::vector<RateCase>& cases, double RateCase::*estimate = &RateCase::estimate) {
     double sum = 0;
-    for (const RateCase& r : cases) sum += std::abs(r.estimate - r.truth);
+    for (const RateCase& r : cases) sum += std::abs(r.*estimate - r.truth);
     return sum / cases.size();
 }
 
@@ -80,6 +100,9 @@ TEST(BEEM_Prior_Real, estimate_is_the_reports) {
 // 0.118: the chessboard pairs 0.119, over by 0.10 on average, graf 0.16 under; aloe 0.06 over), hence
 // disabled; run it with --gtest_also_run_disabled_tests. On the training warps the same fit's
 // error is 0.035 on sharp warps and 0.06 on the real training pairs (modules/beem/doc/priors.md).
+// The bar is at the floor of any learned prior on these pairs: a prior learned from each pair's own
+// labelled matches (printed in brackets) misses by 0.051 on average (by 0.087 on the degraded
+// copies, as the default prior): 95-350 matches whose inlier and outlier ratios overlap.
 TEST(BEEM_Prior_Real, DISABLED_inlier_rate_of_clean_test_pairs) {
     const std::vector<RateCase> cases = rateCases(false);
     ASSERT_GE(cases.size(), 12u);
