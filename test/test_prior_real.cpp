@@ -5,8 +5,10 @@
 // of sample. Labelled pairs: aloe (ground-truth disparity), the chessboard rig's pairs (calibrated F)
 // and graf1 / graf3 (homography), each also with image 2 degraded twice (rescale 0.5-0.7, blur
 // 1-2, noise 3-8, JPEG 30-60, fixed seeds); and unrelated pairs, whose inlier rate is 0.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <set>
 
 #include "test_accuracy_common.hpp"
@@ -36,7 +38,8 @@ double ownDensitiesEstimate(const LabelledRealCase& l) {
         all.push_back(r);
         (l.c.labels[i] != LABEL_OUTLIER ? in : out).push_back(r);
     }
-    if (in.empty() || out.empty()) return in.empty() ? 0.0 : 1.0;
+    // A prior needs ten ratios of each kind (RatioPrior); NaN: no estimate for this pair.
+    if (in.size() < 10 || out.size() < 10) return std::numeric_limits<double>::quiet_NaN();
     return RatioPrior(in, out).fitInlierRateEM(all, p.ratioThreshold, p.cdfPoints, false).alpha;
 }
 
@@ -45,6 +48,18 @@ struct RateCase {
     double truth = 0, estimate = 0;
     double ownDensities = 0;  // ownDensitiesEstimate
 };
+
+// Over the cases with an estimate (ownDensities can be NaN).
+double meanError(const std::vector<RateCase>& cases, double RateCase::*estimate = &RateCase::estimate) {
+    double sum = 0;
+    int count = 0;
+    for (const RateCase& r : cases)
+        if (!std::isnan(r.*estimate)) {
+            sum += std::abs(r.*estimate - r.truth);
+            count++;
+        }
+    return count ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
 
 std::vector<RateCase> rateCases(bool degraded) {
     std::vector<RateCase> out;
@@ -62,13 +77,9 @@ std::vector<RateCase> rateCases(bool degraded) {
         std::cout << "  " << std::setw(50) << std::left << r.name << std::right << std::fixed
                   << std::setprecision(3) << r.truth << " -> " << r.estimate << " (" << r.ownDensities
                   << ")\n";
+    std::cout << std::setprecision(4) << "  mean |alpha-hat - alpha| " << meanError(out)
+              << " (with the pair's own densities " << meanError(out, &RateCase::ownDensities) << ")\n";
     return out;
-}
-
-double meanError(const std::vector<RateCase>& cases, double RateCase::*estimate = &RateCase::estimate) {
-    double sum = 0;
-    for (const RateCase& r : cases) sum += std::abs(r.*estimate - r.truth);
-    return sum / cases.size();
 }
 
 TEST(BEEM_Prior_Real, training_and_test_images_are_disjoint) {
@@ -102,7 +113,8 @@ TEST(BEEM_Prior_Real, estimate_is_the_reports) {
 // error is 0.035 on sharp warps and 0.06 on the real training pairs (modules/beem/doc/priors.md).
 // The bar is at the floor of any learned prior on these pairs: a prior learned from each pair's own
 // labelled matches (printed in brackets) misses by 0.051 on average (by 0.087 on the degraded
-// copies, as the default prior): 95-350 matches whose inlier and outlier ratios overlap.
+// copies, where the default prior's is 0.086): 95-350 matches whose inlier and outlier ratios
+// overlap.
 TEST(BEEM_Prior_Real, DISABLED_inlier_rate_of_clean_test_pairs) {
     const std::vector<RateCase> cases = rateCases(false);
     ASSERT_GE(cases.size(), 12u);

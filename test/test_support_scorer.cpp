@@ -57,7 +57,7 @@ TEST(BEEM_SupportScorer, sequential_test_rejects_a_wrong_model_where_it_can) {
     const std::vector<SiftCorrespondence> corr = rectifiedPairs(1000, 200, 2);
     const SupportScorer scorer(corr, 1.5, true);
     // Against a support rate of 20% (the true model's), the test passes the true model and
-    // rejects one 200 rows off, whose support is chance (about 0.9%).
+    // rejects one 200 rows off, whose support is chance (about 0.4% of the correspondences).
     EXPECT_TRUE(scorer.sequentialTest(rowShift(0), 0.2, 0.1, kLogA));
     EXPECT_FALSE(scorer.sequentialTest(rowShift(200), 0.2, 0.1, kLogA));
     EXPECT_FALSE(scorer.sequentialTest(rowShift(200), 0.05, 0.025, kLogA));

@@ -316,12 +316,13 @@ bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, dou
     if (!F.allFinite()) return false;
     const double consistentWeight = std::log(delta / epsilon);
     const double inconsistentWeight = std::log((1 - delta) / (1 - epsilon));
-    // Not even |C| inconsistent correspondences in a row would reach the bar for "bad": the test
+    // Not even |C| inconsistent correspondences in a row would reach the bar for "bad" (each
+    // consistent one takes evidence away from it when delta <= epsilon): the test
     // cannot reject, and would pass F after a pass over all of C. At a small epsilon that is the
     // rule, not the exception: the global state's best is a raw 2-SIFT support, which is 4-9 of
     // |C| = 1500 when exploitation grew S_best from such a hypothesis (N = 3000, 10% inliers:
     // epsilon 0.006, the test a fifth of the call's time and never a rejection).
-    if (n_ * inconsistentWeight < logA) return true;
+    if (delta <= epsilon && n_ * inconsistentWeight < logA) return true;
     double evidence = 0;  // log-likelihood ratio of "bad" over "good"
     // The test decides after tens of correspondences: blocks this small waste few tests.
     const int block = 16;

@@ -166,8 +166,10 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         (BEEMReport::planarFraction, BEEMReport::supportSpread). An
         S_best that is neither is confirmed by global exploration instead, until eq. (1)'s bound for
         2-SIFT samples drawn by P_in (w = the share of the P_in mass that S_best holds), and the search
-        ends there (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. This is a change
-        to Algorithm 1's stopping rule; false gives the paper's. Measured on the benchmark grid: the
+        ends there (BEEMReport::STOP_NOT_DEGENERATE); a new S_best is assessed again. While it is being
+        confirmed, an exploitation run ends as soon as its support lies wholly inside S_best and is
+        no larger (S_best's model found again). This is a change to Algorithm 1's stopping rule;
+        false gives the paper's. Measured on the benchmark grid: the
         same success in every cell, and 2-6x less time from N = 300 up (at N = 10000, 70% inliers, 1359
         samples became 16); on the accuracy tests and the chessboard rig the same success. Default true. */
     CV_PROP_RW bool sweepIfDegenerate;
