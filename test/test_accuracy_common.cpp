@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 
 #include "test_precomp.hpp"
@@ -210,6 +211,23 @@ const std::vector<LabelledRealCase>& labelledTestCases(bool degraded, int detect
     auto it = made.find(key);
     if (it == made.end()) it = made.emplace(key, makeLabelledTestCases(degraded, detector)).first;
     return it->second;
+}
+
+// alpha-hat with a prior learned from the pair's own labelled matches (its inlier and outlier
+// ratios at or below the threshold, the ambiguous ones left out), fitted on the same matches without
+// a stretch: what a fit of learned densities gives at best on this pair. NaN when either kind has
+// fewer than the ten ratios a RatioPrior needs.
+double ownDensitiesEstimate(const LabelledRealCase& l) {
+    const BEEMParams p;
+    std::vector<float> in, out, all;
+    for (size_t i = 0; i < l.c.ratios.size(); i++) {
+        const float r = l.c.ratios[i];
+        if (r > p.ratioThreshold || (!l.ambiguous.empty() && l.ambiguous[i])) continue;
+        all.push_back(r);
+        (l.c.labels[i] != LABEL_OUTLIER ? in : out).push_back(r);
+    }
+    if (in.size() < 10 || out.size() < 10) return std::numeric_limits<double>::quiet_NaN();
+    return RatioPrior(in, out).fitInlierRateEM(all, p.ratioThreshold, p.cdfPoints, false).alpha;
 }
 
 TwoViewCase syntheticScene(int kind, double inlierRate, double degenerateShare, int n, uint64 seed) {

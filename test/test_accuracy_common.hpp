@@ -81,6 +81,11 @@ struct LabelledRealCase {
     beem::PriorDetector, matchImages). Made on first use. */
 const std::vector<LabelledRealCase>& labelledTestCases(bool degraded, int detector = DETECTOR_SIFT);
 
+/** alpha-hat of @p l with a prior learned from its own labelled matches (inliers and outliers with
+    ratio <= 0.8, the ambiguous ones left out), fitted on them without a stretch: the floor of a fit
+    of learned densities on that pair. NaN when either kind has fewer than ten ratios. */
+double ownDensitiesEstimate(const LabelledRealCase& l);
+
 }  // namespace opencv_test
 
 #endif  // OPENCV_BEEM_TEST_ACCURACY_COMMON_HPP

@@ -3,8 +3,10 @@
 // Priors per detector (issue #14): the shipped SIFT, ORB and AKAZE priors, their choice by
 // BEEMParams::detector, prior files, alpha-hat of each detector's prior on the test pairs (which no
 // prior saw), and what a prior learned for another detector costs.
+#include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <set>
 
 #include "test_accuracy_common.hpp"
@@ -194,7 +196,8 @@ TEST(BEEM_PriorDetectors, stretch_range_is_the_priors) {
 // alpha-hat of each detector's shipped prior, as findFundamentalMatBEEM fits it.
 struct RateErrors {
     double mean = 0;
-    int collapsed = 0;  // alpha >= 0.2 but alpha-hat < 0.05
+    double ownDensitiesMean = 0;  // with each pair's own densities (ownDensitiesEstimate)
+    int collapsed = 0;            // alpha >= 0.2 but alpha-hat < 0.05
     size_t pairs = 0;
 };
 
@@ -203,16 +206,25 @@ RateErrors rateErrors(bool degraded, int features, int prior) {
     const Ptr<RatioPrior> p = RatioPrior::createDefault(prior);
     std::cout << (degraded ? "Degraded" : "Clean") << " test pairs, " << priorDetectorName(features)
               << " matches, " << priorDetectorName(prior) << " prior, alpha -> alpha-hat:\n";
+    int owned = 0;
     for (const LabelledRealCase& l : labelledTestCases(degraded, features)) {
         const double a = p->fitInlierRateEM(l.c.ratios, 0.8, 20, true).alpha;
+        const double own = ownDensitiesEstimate(l);
         std::cout << "  " << std::setw(50) << std::left << l.name << std::right << std::fixed
-                  << std::setprecision(3) << l.inlierRate << " -> " << a << "\n";
+                  << std::setprecision(3) << l.inlierRate << " -> " << a << " (" << own << ")\n";
         e.mean += std::abs(a - l.inlierRate);
+        if (!std::isnan(own)) {
+            e.ownDensitiesMean += std::abs(own - l.inlierRate);
+            owned++;
+        }
         e.collapsed += l.inlierRate >= 0.2 && a < 0.05;
         e.pairs++;
     }
     e.mean /= std::max<size_t>(1, e.pairs);
-    std::cout << "  mean |alpha-hat - alpha| " << e.mean << ", collapsed " << e.collapsed << "\n";
+    e.ownDensitiesMean = owned ? e.ownDensitiesMean / owned : std::numeric_limits<double>::quiet_NaN();
+    std::cout << "  mean |alpha-hat - alpha| " << e.mean << ", collapsed " << e.collapsed
+              << "; with the pairs' own densities (in brackets) " << e.ownDensitiesMean << " over " << owned
+              << " pairs\n";
     return e;
 }
 
@@ -227,7 +239,9 @@ TEST(BEEM_PriorDetectors, inlier_rate_of_degraded_akaze_pairs_does_not_collapse)
 // Issue #14's bars, as BEEM_Prior_Real checks them for SIFT, are not met by the binary detectors'
 // priors (measured, mean |alpha-hat - alpha|: ORB 0.22 clean, 0.20 degraded with one collapse, graf
 // 0.21 -> 0.01; AKAZE 0.23 and 0.16): both overestimate alpha on most test pairs, whose inlier ratios
-// are lower than those of the training warps (modules/beem/doc/priors.md). Disabled; run them with
+// are lower than those of the training warps (modules/beem/doc/priors.md). With each pair's own
+// labelled densities (in brackets) the errors are ORB 0.073 clean and 0.082 degraded, AKAZE 0.070
+// and 0.080: the clean bar is below that floor, the degraded one is not. Disabled; run them with
 // --gtest_also_run_disabled_tests.
 TEST(BEEM_PriorDetectors, DISABLED_inlier_rate_of_degraded_test_pairs) {
     for (int d : {DETECTOR_ORB, DETECTOR_AKAZE}) {

@@ -26,23 +26,6 @@ double defaultEstimate(const TwoViewCase& c) {
         .alpha;
 }
 
-// alpha-hat with a prior learned from the pair's own labelled matches (its inlier and outlier
-// ratios at or below the threshold, the ambiguous ones left out), fitted on the same matches without
-// a stretch: what a fit of learned densities gives at best on this pair.
-double ownDensitiesEstimate(const LabelledRealCase& l) {
-    const BEEMParams p;
-    std::vector<float> in, out, all;
-    for (size_t i = 0; i < l.c.ratios.size(); i++) {
-        const float r = l.c.ratios[i];
-        if (r > p.ratioThreshold || (!l.ambiguous.empty() && l.ambiguous[i])) continue;
-        all.push_back(r);
-        (l.c.labels[i] != LABEL_OUTLIER ? in : out).push_back(r);
-    }
-    // A prior needs ten ratios of each kind (RatioPrior); NaN: no estimate for this pair.
-    if (in.size() < 10 || out.size() < 10) return std::numeric_limits<double>::quiet_NaN();
-    return RatioPrior(in, out).fitInlierRateEM(all, p.ratioThreshold, p.cdfPoints, false).alpha;
-}
-
 struct RateCase {
     std::string name;
     double truth = 0, estimate = 0;
