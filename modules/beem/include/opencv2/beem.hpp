@@ -99,10 +99,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     CV_PROP_RW int maxNoImprovement;
     /** @brief Support rate |S|/|C| above which a model cannot be an outlier model (the paper's 0.035).
 
-
         P_om = 1 once even an outlier model of this rate would have fewer chance supporters than
         the best model but for a 1/1000 chance (at large |C|, just above the rate; at small |C|,
-        a few more supporters). Default 0.035. */
+        a few more supporters). A limit at the learned rates instead (the default P_om's largest is
+        0.0084) lets small scenes reach P_q = 1 sooner, but with fewer successes: on the search's
+        training sets (`beem_search_training --scale=12 --limit=`) 0.035 succeeds in 4478 of 4560
+        runs in 110 samples on average, 0.02 in 4472 (65 samples), 0.012 in 4460 (60) and 0.0084 in
+        4463 (59), the losses at N = 100 (no degeneracy 474 -> 464-473, a dominant plane 430 ->
+        423-425 of 480). Default 0.035. */
     CV_PROP_RW double outlierSupportLimit;
     /** @brief N_R, the number of CDF equations of the inlier-rate least-squares fit, 1 to 10000.
         Default 20. */
