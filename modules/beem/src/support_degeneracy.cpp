@@ -161,8 +161,8 @@ double collinearFraction(const NormalizedCentres& p, double thr1, double thr2, d
         const double ax1 = x1[a], ay1 = y1[a], ax2 = x2[a], ay2 = y2[a], e1 = thr1 * l1, e2 = thr2 * l2;
         double count = 0;
         for (int j = 0; j < m; j++)
-            count += (std::abs(n1x * (x1[j] - ax1) + n1y * (y1[j] - ay1)) <= e1) &
-                             (std::abs(n2x * (x2[j] - ax2) + n2y * (y2[j] - ay2)) <= e2)
+            count += ((int)(std::abs(n1x * (x1[j] - ax1) + n1y * (y1[j] - ay1)) <= e1) &
+                      (int)(std::abs(n2x * (x2[j] - ax2) + n2y * (y2[j] - ay2)) <= e2))
                          ? 1.0
                          : 0.0;
         best = std::max(best, (int)count);

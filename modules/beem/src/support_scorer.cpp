@@ -249,7 +249,7 @@ int SupportScorer::verdicts(const double* f, const FloatModel& model, int start,
         if (unsure) {  // within the float bound of the threshold (or NaN): doubles decide
             for (int j = 0; j < count; j++) {
                 if (!(lo[j] > 0) && !(hi[j] < 0)) {
-                    ok[j] = centreConsistent(f, start + j) & extraPointsConsistent(f, start + j);
+                    ok[j] = centreConsistent(f, start + j) && extraPointsConsistent(f, start + j);
                     m += ok[j];
                 }
             }
