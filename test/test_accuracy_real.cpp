@@ -31,7 +31,9 @@ TEST(BEEM_Accuracy_Real, aloe_recall_of_ground_truth_inliers) {
     const LabelledRealCase& labelled = labelledTestCases(false).front();
     ASSERT_EQ("aloe", labelled.kind);
     ASSERT_EQ(full.ratios, labelled.c.ratios);
-    for (int seed = 0; seed < 3; seed++) {
+    // Ten seeds: the table's median time per method is then that of ten calls (with three, BEEM
+    // against USAC_DEFAULT on this pair came out either way from one run of the suite to the next).
+    for (int seed = 0; seed < 10; seed++) {
         const std::vector<MethodRun> runs = runAllMethods(name, usable, seed, labelled.inlierRate);
         ASSERT_FALSE(runs[METHOD_BEEM].F.empty()) << "seed " << seed;
         const double recall = (double)countLabelled(usable, runs[METHOD_BEEM].mask) / inliers;
