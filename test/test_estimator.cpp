@@ -1,4 +1,6 @@
 // This file is part of the beem module. See README.md at the top of the repository.
+#include <iostream>
+
 #include "test_accuracy_common.hpp"
 #include "test_precomp.hpp"
 
@@ -336,6 +338,44 @@ TEST(BEEM_Estimator, ending_exploitation_once_settled_keeps_the_inliers) {
     EXPECT_LT(3 * samplesOn, 2 * samplesOff) << "exploitation samples with and without the rule";
     // A run ends within the restart gain of |S|: at most 1% of the labelled inliers.
     EXPECT_GE(inliersOn, inliersOff - 0.01 * labelled) << "labelled inliers found with and without the rule";
+}
+
+TEST(BEEM_Estimator, more_samples_do_not_lose_a_found_model) {
+    // P_q counts the global samples (BEEMParams::qualityFromGlobalSamples): a model that the search
+    // returns with a cap of 5000 samples it also returns with 20000. With Algorithm 1's count each
+    // local sample lowered P_q, and on these small, low-rate scenes a model kept from early on
+    // could fall below the return gate as the search went on.
+    int found = 0, lost = 0, lostWithEverySample = 0;
+    for (int s = 0; s < 200; s++) {
+        const bool plane = s % 2 == 1;
+        const TwoViewCase c = usableSubset(syntheticScene(plane ? SCENE_DOMINANT_PLANE : SCENE_GENERAL, 0.1,
+                                                          plane ? 0.7 : 0, 100, 2000 + s));
+        for (bool globalOnly : {true, false}) {
+            BEEMParams few;
+            few.qualityFromGlobalSamples = globalOnly;
+            few.maxIterations = 5000;
+            BEEMParams many = few;
+            many.maxIterations = 20000;
+            BEEMReport r;
+            const bool foundFew =
+                !findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), few, r).empty();
+            const bool foundMany =
+                !findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), many, r).empty();
+            if (globalOnly) {
+                found += foundFew;
+                lost += foundFew && !foundMany;
+                EXPECT_FALSE(foundFew && !foundMany) << "seed " << 2000 + s;
+            } else {
+                lostWithEverySample += foundFew && !foundMany;
+            }
+        }
+    }
+    std::cout << "  models at 5000 samples: " << found << " of 200; lost at 20000: " << lost
+              << " (with every sample counted: " << lostWithEverySample << ")\n";
+    EXPECT_EQ(0, lost);
+    // The scenes are ones where the count matters: Algorithm 1's loses models on some of them.
+    EXPECT_GT(lostWithEverySample, 0);
+    EXPECT_GT(found, 100) << "models found of 200";
 }
 
 TEST(BEEM_Estimator, ending_exploitation_once_settled_leaves_degenerate_supports_alone) {

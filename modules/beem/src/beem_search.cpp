@@ -246,13 +246,16 @@ Model BEEMSearch::run(BEEMReport& report) {
         }
 
         // P_q = P_om^I, with P_om computed again only when the best support changes: for a small
-        // support it is a binomial mixture over the learned rates.
+        // support it is a binomial mixture over the learned rates. I counts the global samples,
+        // the independent chances of an outlier model (BEEMParams::qualityFromGlobalSamples).
         const int bestSize = (int)best.support.size();
         if (bestSize != pomSupport) {
             pomSupport = bestSize;
             pomOfBest = supportPom(bestSize);
         }
-        quality = modelQuality(pomOfBest, report.globalExplorations + report.localExplorations);
+        quality =
+            modelQuality(pomOfBest, report.globalExplorations +
+                                        (params_.qualityFromGlobalSamples ? 0 : report.localExplorations));
         termination.update(updated, quality, (int)best.support.size());
         if (termination.done()) {
             report.stopReason = BEEMReport::STOP_CONVERGED;

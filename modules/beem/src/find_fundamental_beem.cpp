@@ -29,6 +29,7 @@ BEEMParams::BEEMParams()
       sweepIfDegenerate(true),
       exploitationRestartGain(0.01),
       exploitationSettledSamples(3),
+      qualityFromGlobalSamples(true),
       detector(beem::DETECTOR_SIFT) {}
 
 Ptr<beem::RatioPrior> BEEMParams::usedRatioPrior() const {

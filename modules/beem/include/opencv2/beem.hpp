@@ -205,6 +205,20 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         one of the accuracy table's 20 repeated-structure runs (a test set, checked, not tuned on).
         Default 3. */
     CV_PROP_RW int exploitationSettledSamples;
+    /** @brief Count only global samples in the model quality P_q = P_om^I.
+
+        Algorithm 1 counts every sample in I. A local sample is drawn from S_best itself (half of it
+        and one correspondence from outside), so it is not an independent chance of an outlier
+        model, yet each one lowered P_q: a model found early and kept fell below the return gate
+        (P_q >= confidence) as the search went on, and raising maxIterations could turn a found,
+        correct F into no model (at N = 100 and 10% inliers, 5 of 200 runs between 5000 and 20000
+        iterations; none with this on). On the search's training sets (`beem_search_training
+        --scale=12`, 2026-12-22) 4481 successes of 4560 against 4478, 6 runs without a model against
+        8, 117 samples against 110 on average; the accuracy tests and their table unchanged; N = 100
+        at 10% inliers, seeds 1-200 and 1000-1099 (not training sets, measured after the choice),
+        257 of 300 against 249 without a plane and 259 against 258 with one. false gives the paper's
+        count. Default true. */
+    CV_PROP_RW bool qualityFromGlobalSamples;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
         beem::DETECTOR_SIFT, DETECTOR_ORB or DETECTOR_AKAZE), whose shipped priors are used where
