@@ -78,6 +78,25 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
 // times the eight-point minimum.
 const size_t kWellPosedSupport = 64;
 
+// The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8, then
+// 1e-11); once a step gains less than this share of the cost, the next ones gain less still. On 120
+// synthetic scenes (seeds from 200000, no test uses them; N = 300-3000, 30-90% inliers) 1e-4
+// instead of 1e-6 gave the same inliers and median inlier error to 1e-6 px, in 21% less time of the
+// refinement: one step fewer.
+const double kConverged = 1e-4;
+
+// The Sampson-weighted algebraic cost sum w r^2 of the centres in @p M (their normal matrix at the
+// current weights, in the normalization t1, t2) at F, each model scaled to unit norm in that frame,
+// where the fit minimises it.
+double weightedAlgebraicCost(const Matrix9d& M, const Eigen::Matrix3d& F, const Normalization& t1,
+                             const Normalization& t2) {
+    const Eigen::Matrix3d Fn = t2.matrix().inverse().transpose() * F * t1.matrix().inverse();
+    Vector9d f;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) f(3 * r + c) = Fn(r, c);
+    return f.dot(M * f) / f.squaredNorm();
+}
+
 Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
     const Eigen::Matrix3d R = closestRank2(F);
     return R / R.norm();
@@ -148,15 +167,26 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     }
     std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
-        if (fundamentalFromNormalMatrix(moments.normalMatrix(), t1, t2, true, fitted) != 1) break;
+        const Matrix9d M = moments.normalMatrix();
+        if (fundamentalFromNormalMatrix(M, t1, t2, true, fitted) != 1) break;
+        // The gain of the step, predicted from the normal matrix (the weights held): the inliers'
+        // share of the cost times the fall of their weighted algebraic cost. Where it is under the
+        // convergence bar, the pass that would measure it is not made, and F stays. At 70% inliers
+        // the one step of most calls gained 1e-5 to 1e-6 of the cost, and its pass was a third of
+        // the refinement. Only for a well-spread support: near a small region the prediction missed
+        // a step that kept one more inlier off the region (1 of the 4560 training scenes of
+        // samples/beem_search_training). On the 120 refinement scenes the same inliers and a median
+        // true-inlier error of 0.200266 px instead of 0.200280; benchmark: 2-5% less time at 70%
+        // inliers.
+        if (fitIsStart) {
+            const double c0 = weightedAlgebraicCost(M, F, t1, t2),
+                         c1 = weightedAlgebraicCost(M, fitted, t1, t2);
+            const double inlierCost = cost - (double)(corr.size() - inliers.size()) * thr2;
+            if (!(c0 > 0) || inlierCost * (c0 - c1) / c0 < kConverged * cost) break;
+        }
         const double nextCost = weightedPass(corr, fitted, thr2, t1, t2, next, nextMoments);
         if (!(nextCost < cost)) break;
-        // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8,
-        // then 1e-11); once a step gains less than 1e-4 of the cost, the next ones gain less still.
-        // On 120 synthetic scenes (seeds from 200000, no test uses them; N = 300-3000, 30-90%
-        // inliers) 1e-4 instead of 1e-6 gave the same inliers and median inlier error to 1e-6 px, in
-        // 21% less time of the refinement: one step fewer.
-        const bool converged = cost - nextCost < 1e-4 * cost;
+        const bool converged = cost - nextCost < kConverged * cost;
         F = fitted;
         cost = nextCost;
         inliers.swap(next);
