@@ -6,11 +6,13 @@
 // time, mean samples drawn (BEEMReport::iterations) and the runs that returned no model, per set
 // with the default BEEMParams:
 //
-//   build/samples/beem_search_training [--scale=K] [--settled=S] [--limit=L]
+//   build/samples/beem_search_training [--scale=K] [--settled=S] [--limit=L] [--search-seed=O]
 //
 // --scale=K (1 to 12) runs K times the scenes of each set, on the next seeds and a finer grid of
 // rates and shares: a change of a few successes in 360 is then told apart from chance.
 // --settled=S sets BEEMParams::exploitationSettledSamples (0: the paper's exploitation).
+// --search-seed=O adds O to each run's BEEMParams::randomSeed: other searches on the same scenes,
+// to tell a change in success from the luck of one set of search trajectories.
 // --limit=L sets BEEMParams::outlierSupportLimit. With --scale=12, L = 0.0084 (the largest support
 // rate of the learned SIFT P_om) instead of 0.035 lost 20 of 960 runs at N = 100 (4477 against 4457
 // of 4560; "no model" 8 against 13): a partial S_best then reaches P_q = 1 early and is confirmed
@@ -59,7 +61,8 @@ int main(int argc, char** argv) {
                                    "{help h | | print this help}"
                                    "{scale | 1 | scenes per set, times the default (1 to 12)}"
                                    "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}"
-                                   "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}");
+                                   "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}"
+                                   "{search-seed | 0 | added to each BEEMParams::randomSeed}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
         parser.printMessage();
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
     // At most 12: the seeds of a set (and its retries, 500 up) stay below the next set's.
     const int scale = parser.get<int>("scale"), settled = parser.get<int>("settled");
     const double limit = parser.get<double>("limit");
+    const int searchSeed = parser.get<int>("search-seed");
     if (scale < 1 || scale > 12) {
         std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
         return 1;
@@ -101,7 +105,7 @@ int main(int argc, char** argv) {
                 c = beem::usableSubset(beem::makeSyntheticScene(p));
             }
             BEEMParams params;
-            params.randomSeed = i;
+            params.randomSeed = i + searchSeed;
             if (settled >= 0) params.exploitationSettledSamples = settled;
             if (limit >= 0) params.outlierSupportLimit = limit;
             Mat mask;

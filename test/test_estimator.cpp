@@ -279,9 +279,11 @@ TEST(BEEM_Estimator, exploiting_each_set_once_keeps_the_inliers) {
     for (int s = 0; s < 8; s++) {
         const TwoViewCase c = usableSubset(
             syntheticScene(s % 2 ? SCENE_SMALL_REGION : SCENE_DOMINANT_PLANE, 0.3, 0.7, 300, 60 + s));
-        // Most of those runs start from the final sweep's hypotheses: the paper's rule runs it.
+        // Most of those runs start from the final sweep's hypotheses: the paper's rule runs it, and
+        // the paper's exploitation (no end on settled samples, which would cut the same runs short).
         BEEMParams on;
         on.sweepIfDegenerate = false;
+        on.exploitationSettledSamples = 0;
         BEEMParams off = on;
         off.exploitSetsOnce = false;
         const OnAndOff r = estimateOnAndOff(c, on, off, s);

@@ -28,7 +28,7 @@ BEEMParams::BEEMParams()
       exploitSetsOnce(true),
       sweepIfDegenerate(true),
       exploitationRestartGain(0.01),
-      exploitationSettledSamples(3),
+      exploitationSettledSamples(2),
       qualityFromGlobalSamples(true),
       detector(beem::DETECTOR_SIFT) {}
 
