@@ -297,13 +297,15 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
         dense = kDenseShare * passed >= size;
         // A block in which no centre passed, as in many blocks of a wrong model's pass, has no member
         // to write or count (skipping it: 1.5-2.7% less time at 10% inliers, N = 3000 and 10000).
-        if (passed > 0 && out) {
-            for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
-                out[count] = start + j;
-                count += ok[j];
+        if (passed > 0) {
+            if (out) {
+                for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
+                    out[count] = start + j;
+                    count += ok[j];
+                }
+            } else {
+                for (int j = 0; j < size; j++) count += ok[j];
             }
-        } else if (passed > 0) {
-            for (int j = 0; j < size; j++) count += ok[j];
         }
         if (bar >= 0 && count + (n_ - start - size) <= bar) {
             if (members) members->clear();
