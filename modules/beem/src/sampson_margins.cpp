@@ -8,6 +8,7 @@
 #if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
 #define BEEM_AVX2_COPY 1
 #define BEEM_TARGET_AVX2 __attribute__((target("avx2")))
+#include <immintrin.h>
 #else
 #define BEEM_AVX2_COPY 0
 #define BEEM_TARGET_AVX2
@@ -61,6 +62,47 @@ BEEM_TARGET_AVX2 void centreBoundsAvx2(const FloatModel& model, const float* x1,
     centreBoundsLoop(model, x1, y1, x2, y2, n, thr2, lo, hi);
 }
 
+// The bits of centreCandidates from the bounds, one point at a time.
+BEEM_ALWAYS_INLINE void candidateBits(const float* lo, const float* hi, int from, int n, uint64_t& candidates,
+                                      uint64_t& accepted) {
+    for (int i = from; i < n; i++) {
+        candidates |= (uint64_t) !(hi[i] < 0) << i;
+        accepted |= (uint64_t)(lo[i] > 0) << i;
+    }
+}
+
+uint64_t centreCandidatesDefault(const FloatModel& model, const float* x1, const float* y1, const float* x2,
+                                 const float* y2, int n, float thr2, uint64_t& accepted) {
+    float lo[64], hi[64];
+    centreBoundsLoop(model, x1, y1, x2, y2, n, thr2, lo, hi);
+    uint64_t candidates = 0;
+    accepted = 0;
+    candidateBits(lo, hi, 0, n, candidates, accepted);
+    return candidates;
+}
+
+BEEM_TARGET_AVX2 uint64_t centreCandidatesAvx2(const FloatModel& model, const float* x1, const float* y1,
+                                               const float* x2, const float* y2, int n, float thr2,
+                                               uint64_t& accepted) {
+    float lo[64], hi[64];
+    centreBoundsLoop(model, x1, y1, x2, y2, n, thr2, lo, hi);
+    uint64_t candidates = 0;
+    accepted = 0;
+    int i = 0;
+#if BEEM_AVX2_COPY
+    // Eight bits a comparison: the scalar loop of bits was most of a sparse block's time.
+    // NLT_UQ: not less, or unordered (a NaN is a candidate); GT_OQ: greater and ordered.
+    const __m256 zero = _mm256_setzero_ps();
+    for (; i + 8 <= n; i += 8) {
+        const __m256 l = _mm256_loadu_ps(lo + i), h = _mm256_loadu_ps(hi + i);
+        candidates |= (uint64_t)(unsigned)_mm256_movemask_ps(_mm256_cmp_ps(h, zero, _CMP_NLT_UQ)) << i;
+        accepted |= (uint64_t)(unsigned)_mm256_movemask_ps(_mm256_cmp_ps(l, zero, _CMP_GT_OQ)) << i;
+    }
+#endif
+    candidateBits(lo, hi, i, n, candidates, accepted);
+    return candidates;
+}
+
 void consistencyBoundsDefault(const FloatModel& model, const float* const x1[4], const float* const y1[4],
                               const float* const x2[4], const float* const y2[4], int n, float thr2,
                               const float* thr2Extra, float* lo, float* hi) {
@@ -85,6 +127,13 @@ bool useAvx2() {
 void centreBounds(const FloatModel& model, const float* x1, const float* y1, const float* x2, const float* y2,
                   int n, float thr2, float* lo, float* hi) {
     (useAvx2() ? centreBoundsAvx2 : centreBoundsDefault)(model, x1, y1, x2, y2, n, thr2, lo, hi);
+}
+
+uint64_t centreCandidates(const FloatModel& model, const float* x1, const float* y1, const float* x2,
+                          const float* y2, int n, float thr2, uint64_t& accepted) {
+    CV_DbgAssert(n >= 0 && n <= 64);
+    return (useAvx2() ? centreCandidatesAvx2 : centreCandidatesDefault)(model, x1, y1, x2, y2, n, thr2,
+                                                                        accepted);
 }
 
 void siftConsistencyBounds(const FloatModel& model, const float* const x1[4], const float* const y1[4],

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 // The loops are inlined into a copy compiled for AVX2 as well, which needs always_inline.
 #if defined(__GNUC__) || defined(__clang__)
@@ -79,6 +80,25 @@ BEEM_ALWAYS_INLINE void floatMarginBounds(const FloatModel& model, float x1, flo
 void centreBounds(const FloatModel& model, const float* x1, const float* y1, const float* x2, const float* y2,
                   int n, float thr2, float* lo, float* hi);
 
+/** centreCandidates: the verdicts of centreBounds on n <= 64 points as bits. Bit i of the result is
+    set when hi[i] is not < 0 (the float pass does not rule centre i out, or it is a NaN), bit i of
+    @p accepted when lo[i] > 0 (centre i is consistent). A block where few centres pass then costs
+    a visit of its set bits (lowestBit) instead of a loop over all its points. */
+uint64_t centreCandidates(const FloatModel& model, const float* x1, const float* y1, const float* x2,
+                          const float* y2, int n, float thr2, uint64_t& accepted);
+/** The index of the lowest set bit of @p bits (which must not be 0). */
+inline int lowestBit(uint64_t bits) {
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_ctzll(bits);
+#else
+    int i = 0;
+    while (!(bits & 1)) {
+        bits >>= 1;
+        i++;
+    }
+    return i;
+#endif
+}
 /** siftConsistencyBounds: lo[i] and hi[i] are the least lo and the least hi of the four points of
     correspondence i, (x1[k][i], y1[k][i]) <-> (x2[k][i], y2[k][i]), with threshold thr2 for the
     centre (k = 0) and thr2Extra[i] for the others: lo[i] > 0 means all four are consistent, hi[i] < 0

@@ -209,69 +209,64 @@ bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
 }
 
 int SupportScorer::verdicts(const double* f, const FloatModel& model, int start, int count, bool dense,
-                            unsigned char* ok) const {
-    float lo[kBlock], hi[kBlock];
-    if (centresOnly_) {
-        // The other three points are the centre, with its threshold: every verdict is that of
-        // sampsonMargin in doubles, so the centre's is the four points', at a quarter of the work.
-        centreBounds(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start], &fy2_[0][start], count, fThr2_,
-                     lo, hi);
+                            int* consistent, int& centres) const {
+    if (centresOnly_ || dense) {
+        float lo[kBlock], hi[kBlock];
+        if (centresOnly_) {
+            // The other three points are the centre, with its threshold: every verdict is that of
+            // sampsonMargin in doubles, so the centre's is the four points', at a quarter of the work.
+            centreBounds(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start], &fy2_[0][start], count,
+                         fThr2_, lo, hi);
+        } else {
+            // Many centres pass: all four points of the whole block in one vectorised pass.
+            const float* x1[4] = {&fx1_[0][start], &fx1_[1][start], &fx1_[2][start], &fx1_[3][start]};
+            const float* y1[4] = {&fy1_[0][start], &fy1_[1][start], &fy1_[2][start], &fy1_[3][start]};
+            const float* x2[4] = {&fx2_[0][start], &fx2_[1][start], &fx2_[2][start], &fx2_[3][start]};
+            const float* y2[4] = {&fy2_[0][start], &fy2_[1][start], &fy2_[2][start], &fy2_[3][start]};
+            siftConsistencyBounds(model, x1, y1, x2, y2, count, fThr2_, &fOffThreshold2_[start], lo, hi);
+        }
         // Without a branch on the float verdict, which goes either way (the branchy loop was 7% of
-        // a points-only call on aloe at 1/2 scale); the few unsure centres go to doubles after.
-        int m = 0, unsure = 0;
+        // a points-only call on aloe at 1/2 scale); the few points within the float bound of the
+        // threshold (or NaN) go to doubles after.
+        unsigned char ok[kBlock];
+        int unsure = 0;
         for (int j = 0; j < count; j++) {
             ok[j] = lo[j] > 0;
-            m += ok[j];
             unsure += !(lo[j] > 0) & !(hi[j] < 0);
         }
         if (unsure) {
             for (int j = 0; j < count; j++)
-                if (!(lo[j] > 0) && !(hi[j] < 0)) {
-                    ok[j] = centreConsistent(f, start + j);
-                    m += ok[j];
-                }
+                if (!(lo[j] > 0) && !(hi[j] < 0))
+                    ok[j] = centreConsistent(f, start + j) &&
+                            (centresOnly_ || extraPointsConsistent(f, start + j));
         }
-        return m;
-    }
-    if (dense) {
-        // Many centres pass: all four points of the whole block in one vectorised pass.
-        const float* x1[4] = {&fx1_[0][start], &fx1_[1][start], &fx1_[2][start], &fx1_[3][start]};
-        const float* y1[4] = {&fy1_[0][start], &fy1_[1][start], &fy1_[2][start], &fy1_[3][start]};
-        const float* x2[4] = {&fx2_[0][start], &fx2_[1][start], &fx2_[2][start], &fx2_[3][start]};
-        const float* y2[4] = {&fy2_[0][start], &fy2_[1][start], &fy2_[2][start], &fy2_[3][start]};
-        siftConsistencyBounds(model, x1, y1, x2, y2, count, fThr2_, &fOffThreshold2_[start], lo, hi);
-        int m = 0, unsure = 0;
-        for (int j = 0; j < count; j++) {
-            ok[j] = lo[j] > 0;
+        int m = 0;
+        for (int j = 0; j < count; j++) {  // written without a branch, kept when consistent
+            consistent[m] = start + j;
             m += ok[j];
-            unsure += !(lo[j] > 0) & !(hi[j] < 0);
         }
-        if (unsure) {  // within the float bound of the threshold (or NaN): doubles decide
-            for (int j = 0; j < count; j++) {
-                if (!(lo[j] > 0) && !(hi[j] < 0)) {
-                    ok[j] = centreConsistent(f, start + j) && extraPointsConsistent(f, start + j);
-                    m += ok[j];
-                }
-            }
-        }
+        centres = m;
         return m;
     }
-    centreBounds(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start], &fy2_[0][start], count, fThr2_, lo,
-                 hi);
-    int passed[kBlock], m = 0;
-    for (int j = 0; j < count; j++) {
-        ok[j] = 0;
-        passed[m] = start + j;
-        m += !(hi[j] < 0);  // every centre the float pass does not rule out
+    // Few centres pass: only theirs are visited, as the set bits of centreCandidates (instead of a
+    // loop over the block that listed them and then one that wrote the members: in-process A/B, 5-15%
+    // less time at 10% inliers, N = 1000-10000, 2-8% at 20%, the same verdicts). Their other three
+    // points are tested without a branch per point, which costs less than the mispredicted exits of
+    // testing them one by one. A centre the float pass could not accept is tested again in doubles.
+    uint64_t accepted;
+    uint64_t candidates = centreCandidates(model, &fx1_[0][start], &fy1_[0][start], &fx2_[0][start],
+                                           &fy2_[0][start], count, fThr2_, accepted);
+    int m = 0, passed = 0;
+    while (candidates) {
+        const int j = lowestBit(candidates);
+        candidates &= candidates - 1;
+        const int i = start + j;
+        const bool centre = ((accepted >> j) & 1) || centreConsistent(f, i);
+        consistent[m] = i;
+        m += centre & extraPointsConsistent(f, i);
+        passed++;
     }
-    // Few passed: their other three points, gathered without branches and all tested, which costs
-    // less than the mispredicted exits of testing them one by one. A centre the float pass could
-    // not accept is tested again in doubles.
-    for (int t = 0; t < m; t++) {
-        const int i = passed[t];
-        const bool centre = lo[i - start] > 0 || centreConsistent(f, i);
-        ok[i - start] = (unsigned char)(centre & extraPointsConsistent(f, i));
-    }
+    centres = passed;
     return m;
 }
 
@@ -286,27 +281,16 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
     double f[9];  // F row by row, for the tests in doubles
     rowMajorCoefficients(F, f);
     int count = 0;
-    unsigned char ok[kBlock];
+    int scratch[kBlock];  // the members of a block when they are not kept
     // Later blocks follow the one before; the first follows the caller's guess (or the bar: a
     // support that matters exceeds it).
     bool dense = kDenseShare * std::max(bar, expected) >= n_;
     for (int start = 0; start < n_; start += kBlock) {
         const int size = std::min(kBlock, n_ - start);
         // The centres that passed in a block choose how the next one is tested (kDenseShare).
-        const int passed = verdicts(f, model, start, size, dense, ok);
-        dense = kDenseShare * passed >= size;
-        // A block in which no centre passed, as in many blocks of a wrong model's pass, has no member
-        // to write or count (skipping it: 1.5-2.7% less time at 10% inliers, N = 3000 and 10000).
-        if (passed > 0) {
-            if (out) {
-                for (int j = 0; j < size; j++) {  // written without a branch, kept when consistent
-                    out[count] = start + j;
-                    count += ok[j];
-                }
-            } else {
-                for (int j = 0; j < size; j++) count += ok[j];
-            }
-        }
+        int centres;
+        count += verdicts(f, model, start, size, dense, out ? out + count : scratch, centres);
+        dense = kDenseShare * centres >= size;
         if (bar >= 0 && count + (n_ - start - size) <= bar) {
             if (members) members->clear();
             return -1;
@@ -334,13 +318,17 @@ bool SupportScorer::sequentialTest(const Eigen::Matrix3d& F, double epsilon, dou
     const FloatModel model = floatModel(F);
     double f[9];  // F row by row, for the tests in doubles
     rowMajorCoefficients(F, f);
-    unsigned char ok[block];
+    int consistent[block];
     bool dense = false;
     for (int start = 0; start < n_; start += block) {
         const int size = std::min(block, n_ - start);
-        dense = kDenseShare * verdicts(f, model, start, size, dense, ok) >= size;
-        for (int j = 0; j < size; j++) {
-            evidence += ok[j] ? consistentWeight : inconsistentWeight;
+        int centres;
+        const int m = verdicts(f, model, start, size, dense, consistent, centres);
+        dense = kDenseShare * centres >= size;
+        for (int j = 0, next = 0; j < size; j++) {
+            const bool ok = next < m && consistent[next] == start + j;
+            next += ok;
+            evidence += ok ? consistentWeight : inconsistentWeight;
             if (evidence >= logA) return false;
             if (evidence <= -logA) return true;
         }

@@ -48,14 +48,14 @@ public:
     bool sequentialTest(const Eigen::Matrix3d& F, double epsilon, double delta, double logA) const;
 
 private:
-    /** ok[j] = 1 when correspondence start + j (j < count <= kBlock) is consistent with F (given row
-        by row in @p f, and as @p model for the single-precision pass), all four points tested
-        together when @p dense (many centres are expected to pass), the centres first otherwise.
-        Returns the number that passed all four points when @p dense; otherwise the number of
-        centres the single-precision pass did not rule out (the centres that passed, but for the
-        few it left to doubles). */
-    int verdicts(const double* f, const FloatModel& model, int start, int count, bool dense,
-                 unsigned char* ok) const;
+    /** The correspondences start + j (j < count <= kBlock) consistent with F (given row by row in
+        @p f, and as @p model for the single-precision pass), written to @p consistent in increasing
+        order; returns their number. All four points are tested together when @p dense (many
+        centres are expected to pass), the centres first otherwise. @p centres is set to what
+        chooses how the next block is tested: the number consistent when @p dense, otherwise the
+        number of centres the single-precision pass did not rule out. */
+    int verdicts(const double* f, const FloatModel& model, int start, int count, bool dense, int* consistent,
+                 int& centres) const;
     /** F for the single-precision pass: in the frame of the float arrays, with its error bound. */
     FloatModel floatModel(const Eigen::Matrix3d& F) const;
     /** The double-precision verdicts on the centre of correspondence i and on its three other
