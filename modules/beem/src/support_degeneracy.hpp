@@ -57,7 +57,13 @@ public:
         scenes, 12% of the image's width and height: about 0.15). The training sets give 356 of 360
         successes from 0.2 to 0.5, 355 at 0.15. */
     static constexpr double kRegionSpread = 0.3;
-    static const int kSubset = 256;
+    /** The members both tests look at. The planar share of 128 has a standard deviation of at most
+        0.044 (at a share of 0.5), 3.4 of them between the 70% plane of the hard scenes and
+        kDegenerateShare. Halving the earlier 256 left the training sets' successes as they were
+        with four sets of searches (17912 of 18240; beem_search_training --search-seed 0, 7000,
+        13000, 29000) and took 3-9% off the time at 40-70% inliers, N = 300-1000 (in-process A/B),
+        where the tests were a fifth of a call. */
+    static const int kSubset = 128;
 
     /** @p pom: P_om of a support of the given size (none: the share alone decides). */
     SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold,
