@@ -90,8 +90,9 @@ BEEM_TARGET_AVX2 uint64_t centreCandidatesAvx2(const FloatModel& model, const fl
     accepted = 0;
     int i = 0;
 #if BEEM_AVX2_COPY
-    // Eight bits a comparison: the scalar loop of bits was most of a sparse block's time.
-    // NLT_UQ: not less, or unordered (a NaN is a candidate); GT_OQ: greater and ordered.
+    // Eight bits a comparison (the same bits one point at a time, as candidateBits: in-process A/B,
+    // 10-15% more time at 10% inliers, N = 1000-10000). NLT_UQ: not less, or unordered (a NaN is a
+    // candidate); GT_OQ: greater and ordered.
     const __m256 zero = _mm256_setzero_ps();
     for (; i + 8 <= n; i += 8) {
         const __m256 l = _mm256_loadu_ps(lo + i), h = _mm256_loadu_ps(hi + i);
