@@ -65,9 +65,11 @@ BEEM_TARGET_AVX2 void centreBoundsAvx2(const FloatModel& model, const float* x1,
 // The bits of centreCandidates from the bounds, one point at a time.
 BEEM_ALWAYS_INLINE void candidateBits(const float* lo, const float* hi, int from, int n, uint64_t& candidates,
                                       uint64_t& accepted) {
-    for (int i = from; i < n; i++) {
-        candidates |= (uint64_t) !(hi[i] < 0) << i;
-        accepted |= (uint64_t)(lo[i] > 0) << i;
+    if (from >= n) return;  // (and no shift by 64)
+    uint64_t bit = (uint64_t)1 << from;
+    for (int i = from; i < n; i++, bit <<= 1) {
+        candidates |= bit & (0 - (uint64_t) !(hi[i] < 0));
+        accepted |= bit & (0 - (uint64_t)(lo[i] > 0));
     }
 }
 
