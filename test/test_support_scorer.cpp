@@ -77,5 +77,48 @@ TEST(BEEM_SupportScorer, sequential_test_passes_where_no_count_could_reject) {
     EXPECT_FALSE(scorer.sequentialTest(bad, 0.001, 0.0005, kLogA));
 }
 
+TEST(BEEM_SupportScorer, centre_candidates_are_the_float_bounds_as_bits) {
+    // The sparse blocks of a count read the float pass's verdicts as bits, eight at a time where
+    // the CPU has AVX2 (CTest runs this test once more without it). They must be the verdicts of
+    // centreBounds for every point of a block of any size up to 64, the last one of C included,
+    // NaN as a candidate, and no bit at or past the block's size.
+    using cv::beem::detail::FloatModel;
+    RNG rng(11);
+    int candidatesSeen = 0, acceptedSeen = 0, nanSeen = 0;
+    for (int trial = 0; trial < 200; trial++) {
+        const int n = trial < 64 ? trial + 1 : rng.uniform(1, 65);
+        FloatModel model;
+        for (int k = 0; k < 9; k++) model.f[k] = (float)rng.uniform(-1.0, 1.0);
+        model.g0 = model.r0 = model.r1 = model.p = 1e-3f;
+        float x1[64], y1[64], x2[64], y2[64], lo[64], hi[64];
+        for (int i = 0; i < 64; i++) {
+            x1[i] = (float)rng.uniform(-1.0, 1.0);
+            y1[i] = (float)rng.uniform(-1.0, 1.0);
+            x2[i] = (float)rng.uniform(-1.0, 1.0);
+            y2[i] = (float)rng.uniform(-1.0, 1.0);
+        }
+        if (trial % 7 == 0) x2[rng.uniform(0, n)] = std::numeric_limits<float>::quiet_NaN();
+        const float thr2 = (float)rng.uniform(0.001, 0.5);
+        cv::beem::detail::centreBounds(model, x1, y1, x2, y2, n, thr2, lo, hi);
+        uint64_t accepted = ~(uint64_t)0;
+        const uint64_t candidates =
+            cv::beem::detail::centreCandidates(model, x1, y1, x2, y2, n, thr2, accepted);
+        for (int i = 0; i < 64; i++) {
+            const bool candidate = (candidates >> i) & 1, accept = (accepted >> i) & 1;
+            EXPECT_EQ(i < n && !(hi[i] < 0), candidate) << "n " << n << ", point " << i;
+            EXPECT_EQ(i < n && lo[i] > 0, accept) << "n " << n << ", point " << i;
+            if (i < n) {
+                candidatesSeen += candidate;
+                acceptedSeen += accept;
+                nanSeen += std::isnan(hi[i]) && candidate;
+            }
+        }
+    }
+    // Both verdicts occur, and NaNs were candidates: the comparisons were tested both ways.
+    EXPECT_GT(acceptedSeen, 100);
+    EXPECT_GT(candidatesSeen, acceptedSeen);
+    EXPECT_GT(nanSeen, 10);
+}
+
 }  // namespace
 }  // namespace opencv_test
