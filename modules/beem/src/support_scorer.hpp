@@ -52,8 +52,9 @@ private:
         @p f, and as @p model for the single-precision pass), written to @p consistent in increasing
         order; returns their number. All four points are tested together when @p dense (many
         centres are expected to pass), the centres first otherwise. @p centres is set to what
-        chooses how the next block is tested: the number consistent when @p dense, otherwise the
-        number of centres the single-precision pass did not rule out. */
+        chooses how the next block is tested: the number consistent when @p dense (or when only
+        centres are tested), otherwise the number of centres the single-precision pass did not
+        rule out. */
     int verdicts(const double* f, const FloatModel& model, int start, int count, bool dense, int* consistent,
                  int& centres) const;
     /** F for the single-precision pass: in the frame of the float arrays, with its error bound. */
