@@ -208,6 +208,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     p.exploitationRestartGain = paramValue(in, p.exploitationRestartGain, -1, 2);
     p.inlierRateByLikelihood = in.ConsumeBool();
     p.detector = intParam(in, p.detector, -2, 4);  // the shipped priors of SIFT, ORB, AKAZE, or invalid
+    p.unrelatedInlierRate = paramValue(in, p.unrelatedInlierRate, -0.1, 1.1);
     const bool maskWanted = in.ConsumeBool();
     const int n = in.ConsumeIntegralInRange<int>(0, 300);
     const bool otherLength = in.ConsumeIntegralInRange<int>(0, 31) == 0;

@@ -5,8 +5,11 @@
 // several maxIterations. Run one scene per process, so that the peak resident size is that call's:
 //
 //   build/samples/beem_bounded_cost --n=100000 --rate=0.3 --max-iters=1000,10000,100000
-//   build/samples/beem_bounded_cost --n=100000 --rate=0
+//   build/samples/beem_bounded_cost --n=100000 --rate=0 --unrelated=0
 //
+// --unrelated=U sets BEEMParams::unrelatedInlierRate: random matches have alpha-hat 0, so by default
+// the call ends before the search (BEEMReport::STOP_UNRELATED); 0 searches them, which is what
+// bounds the cost of hopeless input whose ratios do not say so.
 // Prints one Markdown table row per maxIterations: the CPU and wall time (medians of --runs calls,
 // each on one thread: the CPU time is what the call costs, whatever else the machine runs), the samples
 // drawn, the stop reason, and the peak resident memory above the scene's own.
@@ -49,6 +52,8 @@ const char* stopName(int reason) {
             return "maxIterations";
         case BEEMReport::STOP_NOT_DEGENERATE:
             return "not degenerate";
+        case BEEMReport::STOP_UNRELATED:
+            return "unrelated";
         default:
             return "none";
     }
@@ -64,6 +69,7 @@ int main(int argc, char** argv) {
         "{share | 0 | degenerate share of the inliers (dominant plane when > 0)}"
         "{max-iters | 1000,10000,100000 | BEEMParams::maxIterations values, comma-separated}"
         "{runs | 3 | calls per value (the median time is printed)}"
+        "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
         "{seed | 1 | scene seed}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Time and peak memory of one findFundamentalMatBEEM call on a large synthetic scene.");
@@ -78,6 +84,7 @@ int main(int argc, char** argv) {
     sp.kind = sp.degenerateShare > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
     sp.seed = (uint64)parser.get<int>("seed");
     const int runs = std::max(1, parser.get<int>("runs"));
+    const double unrelated = parser.get<double>("unrelated");
     std::vector<int> maxIters;
     std::stringstream list(parser.get<std::string>("max-iters"));
     for (std::string item; std::getline(list, item, ',');) maxIters.push_back(std::stoi(item));
@@ -92,6 +99,7 @@ int main(int argc, char** argv) {
     for (int m : maxIters) {
         BEEMParams params;
         params.maxIterations = m;
+        if (unrelated >= 0) params.unrelatedInlierRate = unrelated;
         std::vector<double> ms, cpu;
         BEEMReport report;
         Mat mask, F;

@@ -6,7 +6,8 @@
 // time, mean samples drawn (BEEMReport::iterations) and the runs that returned no model, per set
 // with the default BEEMParams:
 //
-//   build/samples/beem_search_training [--scale=K] [--settled=S] [--limit=L] [--search-seed=O]
+//   build/samples/beem_search_training [--scale=K] [--settled=S] [--limit=L] [--unrelated=U]
+//                                      [--search-seed=O]
 //
 // --scale=K (1 to 12) runs K times the scenes of each set, on the next seeds and a finer grid of
 // rates and shares: a change of a few successes in 360 is then told apart from chance.
@@ -18,6 +19,7 @@
 // of 4560; "no model" 8 against 13): a partial S_best then reaches P_q = 1 early and is confirmed
 // by global samples instead of being grown by local exploration. 0.02, 0.015 and 0.0126 lost 11,
 // 18 and 24.
+// --unrelated=U sets BEEMParams::unrelatedInlierRate (0: every scene is searched).
 //
 // A constant of the search that is compiled in (SupportDegeneracy's, or the bar of local
 // exploration in beem_search.cpp) is checked by changing it, rebuilding and running this again.
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
                                    "{scale | 1 | scenes per set, times the default (1 to 12)}"
                                    "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}"
                                    "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}"
+                                   "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
                                    "{search-seed | 0 | added to each BEEMParams::randomSeed}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
@@ -70,7 +73,7 @@ int main(int argc, char** argv) {
     }
     // At most 12: the seeds of a set (and its retries, 500 up) stay below the next set's.
     const int scale = parser.get<int>("scale"), settled = parser.get<int>("settled");
-    const double limit = parser.get<double>("limit");
+    const double limit = parser.get<double>("limit"), unrelated = parser.get<double>("unrelated");
     const int searchSeed = parser.get<int>("search-seed");
     if (scale < 1 || scale > 12) {
         std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
             params.randomSeed = i + searchSeed;
             if (settled >= 0) params.exploitationSettledSamples = settled;
             if (limit >= 0) params.outlierSupportLimit = limit;
+            if (unrelated >= 0) params.unrelatedInlierRate = unrelated;
             Mat mask;
             BEEMReport report;
             TickMeter tm;

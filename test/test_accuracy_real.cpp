@@ -147,18 +147,34 @@ TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
 }
 
 // Every match of two unrelated images is wrong: the right answer is no model. Returns the number
-// of BEEM runs (seeds 0 .. seeds-1) that returned a model anyway.
+// of BEEM runs (seeds 0 .. seeds-1) that returned a model anyway, and checks that each of them
+// ended on the prior's verdict (BEEMParams::unrelatedInlierRate), not by chance in the search.
+// The search with that rule off is run too, and what it returns printed: it is not asserted, since
+// on repeated texture only the eight-inlier minimum of the refinement keeps its chance models out.
 int modelsOnUnrelatedPair(const std::string& image1, const std::string& image2, double scale2, int seeds,
                           std::string& name) {
     const TwoViewCase usable = usableSubset(
         makeUnrelatedCase(sampleDataDir() + "/" + image1, sampleDataDir() + "/" + image2, 1, scale2));
     name = format("unrelated %s / %s (usable N %zu)", image1.c_str(), image2.c_str(), usable.ratios.size());
     saveCaseIfRequested(name, 0, usable);
-    int models = 0;
+    int models = 0, searchedModels = 0;
     for (int seed = 0; seed < seeds; seed++) {
         const std::vector<MethodRun> runs = runAllMethods(name, usable, seed, 0.0);
         models += !runs[METHOD_BEEM].F.empty();
+        BEEMParams params, searched;
+        params.randomSeed = searched.randomSeed = seed;
+        searched.unrelatedInlierRate = 0;
+        BEEMReport report;
+        findFundamentalMatBEEM(usable.keypoints1, usable.keypoints2, usable.ratios, noArray(), params,
+                               report);
+        EXPECT_EQ(BEEMReport::STOP_UNRELATED, report.stopReason)
+            << name << ", seed " << seed << ": alpha-hat " << report.estimatedInlierRate;
+        searchedModels += !findFundamentalMatBEEM(usable.keypoints1, usable.keypoints2, usable.ratios,
+                                                  noArray(), searched, report)
+                               .empty();
     }
+    std::cout << name << ": searched with unrelatedInlierRate = 0, " << searchedModels << " of " << seeds
+              << " runs return a model\n";
     return models;
 }
 
@@ -172,9 +188,9 @@ TEST(BEEM_Accuracy_Real, unrelated_pair_gives_no_model) {
 TEST(BEEM_Accuracy_Real, unrelated_pair_with_more_chance_matches) {
     // With about 120 usable matches P_q = 1 needs a best support of about 14 (P_om = 1 once a
     // model at BEEMParams::outlierSupportLimit, 3.5% of |C|, would have fewer chance supporters
-    // but for a 1/1000 chance), against about 4 for a model at that rate: chance models on this
-    // pair's repeated texture must stay below it, or their final mask below the eight inliers a
-    // returned model needs. Both directions, which differ in their matches.
+    // but for a 1/1000 chance), against about 4 for a model at that rate. Chance models on this
+    // pair's repeated texture reach it (left01 / graf1: 7-11 of 65 at P_q = 1), so the prior's
+    // alpha-hat is what must tell. Both directions, which differ in their matches.
     std::string name;
     const int seeds = 10;
     EXPECT_EQ(0, modelsOnUnrelatedPair("graf1.png", "left01.jpg", 1, seeds, name)) << name;

@@ -249,6 +249,9 @@ std::vector<Row> badInputTable() {
     for (double v : {-0.01, 1.0, dNaN, dInf})
         add(format("param/minPriorInlierRate=%g", v), withParam(&BEEMParams::minPriorInlierRate, v), THROWS,
             "minPriorInlierRate");
+    for (double v : {-0.01, 1.0, dNaN, dInf})
+        add(format("param/unrelatedInlierRate=%g", v), withParam(&BEEMParams::unrelatedInlierRate, v), THROWS,
+            "unrelatedInlierRate");
     for (int v : {-1, 1001, INT_MAX})
         add(format("param/refineIterations=%d", v), withParam(&BEEMParams::refineIterations, v), THROWS,
             "refineIterations");
@@ -262,6 +265,7 @@ std::vector<Row> badInputTable() {
     add("param-valid/cdfPoints=10000", withParam(&BEEMParams::cdfPoints, 10000), MODEL);
     add("param-valid/refineIterations=0", withParam(&BEEMParams::refineIterations, 0), MODEL);
     add("param-valid/minPriorInlierRate=0", withParam(&BEEMParams::minPriorInlierRate, 0.0), MODEL);
+    add("param-valid/unrelatedInlierRate=0", withParam(&BEEMParams::unrelatedInlierRate, 0.0), MODEL);
     add("param-valid/detector=AKAZE", withParam(&BEEMParams::detector, (int)DETECTOR_AKAZE), MODEL);
     return t;
 }

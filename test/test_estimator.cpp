@@ -93,14 +93,32 @@ TEST(BEEM_Estimator, results_do_not_depend_on_earlier_calls_on_the_thread) {
 TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
     for (int s = 0; s < 3; s++) {
         const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 300, 300 + s);
+        // Searched (the synthetic outlier ratios are not the prior's: alpha-hat comes out at
+        // 0.06-0.09 on these three, above the default unrelatedInlierRate), the search finds no model
+        // it could return.
+        BEEMParams searched;
+        searched.unrelatedInlierRate = 0;
         Mat mask;
         BEEMReport report;
-        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, BEEMParams(), report);
+        Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, searched, report);
         EXPECT_TRUE(F.empty()) << "seed " << s;
         EXPECT_FALSE(report.modelFound);
         ASSERT_EQ(300, mask.rows);
         EXPECT_EQ(0, countNonZero(mask));
+        EXPECT_GT(report.iterations, 0) << "seed " << s;
+        EXPECT_NE(BEEMReport::STOP_UNRELATED, report.stopReason) << "seed " << s;
         EXPECT_LT(report.modelQuality, 0.99);
+        // With alpha-hat under unrelatedInlierRate, nothing is searched: the same empty result.
+        BEEMParams told;
+        told.unrelatedInlierRate = 0.5;
+        ASSERT_LT(report.estimatedInlierRate, told.unrelatedInlierRate) << "seed " << s;
+        F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, told, report);
+        EXPECT_TRUE(F.empty()) << "seed " << s;
+        EXPECT_FALSE(report.modelFound);
+        ASSERT_EQ(300, mask.rows);
+        EXPECT_EQ(0, countNonZero(mask));
+        EXPECT_EQ(BEEMReport::STOP_UNRELATED, report.stopReason) << "seed " << s;
+        EXPECT_EQ(0, report.iterations) << "seed " << s;
     }
 }
 
@@ -122,6 +140,7 @@ TEST(BEEM_Estimator, max_iterations_is_a_hard_cap) {
     const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 300, 11);
     BEEMParams params;
     params.maxIterations = 50;
+    params.unrelatedInlierRate = 0;  // random matches: searched all the same
     BEEMReport report;
     findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(), params, report);
     EXPECT_LE(report.iterations, 50);
@@ -195,6 +214,7 @@ TEST(BEEM_Estimator, learned_prior_needs_fewer_global_samples_than_a_flat_one) {
     learned.ratioPrior = makePtr<RatioPrior>(in, out);
     flat.ratioPrior = makePtr<RatioPrior>(all, all);
     learned.adaptPrior = flat.adaptPrior = false;  // no fitted scale: the flat prior stays flat
+    flat.unrelatedInlierRate = 0;  // its alpha-hat says nothing (any alpha fits equal densities)
     int globalLearned = 0, globalFlat = 0;
     double gain = 0;
     const int runs = 20;

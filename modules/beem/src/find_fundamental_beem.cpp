@@ -21,6 +21,7 @@ BEEMParams::BEEMParams()
       outlierSupportLimit(0.035),
       cdfPoints(20),
       minPriorInlierRate(0.05),
+      unrelatedInlierRate(0.05),
       adaptPrior(true),
       inlierRateByLikelihood(true),
       refineIterations(5),
@@ -99,6 +100,9 @@ void checkParams(const BEEMParams& p) {
     if (!(p.minPriorInlierRate >= 0 && p.minPriorInlierRate < 1))
         CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: minPriorInlierRate = %g must be in [0, 1)",
                                          p.minPriorInlierRate));
+    if (!(p.unrelatedInlierRate >= 0 && p.unrelatedInlierRate < 1))
+        CV_Error_(Error::StsOutOfRange, ("findFundamentalMatBEEM: unrelatedInlierRate = %g must be in [0, 1)",
+                                         p.unrelatedInlierRate));
     if (!(p.exploitationRestartGain >= 0 && p.exploitationRestartGain < 1))
         CV_Error_(Error::StsOutOfRange,
                   ("findFundamentalMatBEEM: exploitationRestartGain = %g must be in [0, 1)",
@@ -308,7 +312,11 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
     std::vector<int> inliers;
     Mat F;
     // Fewer than the eight-point minimum cannot give a model (one needs 8 inliers): no search.
-    if (corr.size() >= kMinimumInliers) {
+    // Nor when the prior says that the images are unrelated.
+    const bool unrelated =
+        havePrior && corr.size() >= kMinimumInliers && fit.alpha < params.unrelatedInlierRate;
+    if (unrelated) report.stopReason = BEEMReport::STOP_UNRELATED;
+    if (corr.size() >= kMinimumInliers && !unrelated) {
         std::vector<double> pin;
         if (havePrior) {
             // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors

@@ -114,6 +114,17 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
     /** @brief Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat
         cannot turn the priors off. Default 0.05. */
     CV_PROP_RW double minPriorInlierRate;
+    /** @brief alpha-hat below which the two images are taken to be unrelated: no search, an empty
+        Mat, BEEMReport::STOP_UNRELATED (0 turns the rule off).
+
+        The paper (section 3.1) reads an alpha-hat close to zero as two images that are probably not
+        related. Without this rule only P_q and the eight-inlier minimum stand between a chance model
+        and the caller, and on unrelated pairs with repeated texture both let models through: on the
+        prior's unrelated training pairs (beem::priorTrainingUnrelatedPairs, both directions, seeds
+        0-9) the search returned a model on 2 of 24 (board / rubberwhale1 with a support of 20 of 68,
+        aero3 / squirrel_cls with 8-9 of 65); alpha-hat was 0.000 and 0.043 there. Only with ratios
+        (the prior fit). Default 0.05. */
+    CV_PROP_RW double unrelatedInlierRate;
     /** @brief When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the
         inlier ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
     CV_PROP_RW bool adaptPrior;
@@ -271,7 +282,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         STOP_CONVERGED = 1,       //!< the paper's criterion: |C| - |S_best| samples without update at P_q = 1
         STOP_RANSAC_BOUND = 2,    //!< eq. (1) for 2-SIFT samples, at S_best's or a certain model's rate
         STOP_MAX_ITERATIONS = 3,  //!< BEEMParams::maxIterations samples were drawn
-        STOP_NOT_DEGENERATE = 4   //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
+        STOP_NOT_DEGENERATE = 4,  //!< P_q = 1 and S_best is not degenerate (BEEMParams::sweepIfDegenerate)
+        STOP_UNRELATED = 5        //!< no search: alpha-hat < BEEMParams::unrelatedInlierRate
     };
     /** @brief The hypotheses the search drew (BEEMReport::sampleKind). */
     enum SampleKind {
