@@ -209,6 +209,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     p.inlierRateByLikelihood = in.ConsumeBool();
     p.detector = intParam(in, p.detector, -2, 4);  // the shipped priors of SIFT, ORB, AKAZE, or invalid
     p.unrelatedInlierRate = paramValue(in, p.unrelatedInlierRate, -0.1, 1.1);
+    p.wholeSmallBestFit = in.ConsumeBool();
     const bool maskWanted = in.ConsumeBool();
     const int n = in.ConsumeIntegralInRange<int>(0, 300);
     const bool otherLength = in.ConsumeIntegralInRange<int>(0, 31) == 0;

@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
                                    "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}"
                                    "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}"
                                    "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
+                                   "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
                                    "{search-seed | 0 | added to each BEEMParams::randomSeed}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
     // At most 12: the seeds of a set (and its retries, 500 up) stay below the next set's.
     const int scale = parser.get<int>("scale"), settled = parser.get<int>("settled");
     const double limit = parser.get<double>("limit"), unrelated = parser.get<double>("unrelated");
+    const int whole = parser.get<int>("whole");
     const int searchSeed = parser.get<int>("search-seed");
     if (scale < 1 || scale > 12) {
         std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
@@ -112,6 +114,7 @@ int main(int argc, char** argv) {
             if (settled >= 0) params.exploitationSettledSamples = settled;
             if (limit >= 0) params.outlierSupportLimit = limit;
             if (unrelated >= 0) params.unrelatedInlierRate = unrelated;
+            if (whole >= 0) params.wholeSmallBestFit = whole != 0;
             Mat mask;
             BEEMReport report;
             TickMeter tm;

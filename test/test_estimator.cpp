@@ -615,6 +615,38 @@ TEST(BEEM_Estimator, final_model_keeps_a_small_support) {
     EXPECT_GE(returned, reachable);
 }
 
+TEST(BEEM_Estimator, small_supports_grow_from_whole_fits) {
+    // At N = 100 and 10% inliers (9-10 inliers, SIFT sizes of 2-8 px) local samples of half of a
+    // small S_best do not generalise, and S_best can stop at 7 of 9 (BEEMParams::wholeSmallBestFit).
+    // Where the true F's own support reaches the support of P_om = 1 and the eight-point minimum,
+    // the search with whole fits must return a model that succeeds. The paper's local exploration
+    // is run too: the scenes must include some it does not solve, or the test could not tell.
+    int reachable = 0, solved = 0, solvedByPaper = 0;
+    for (int s = 1; s <= 10; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1, 0.0, 100, s));
+        BEEMParams params, paper;
+        params.randomSeed = paper.randomSeed = s - 1;
+        paper.wholeSmallBestFit = false;
+        const int trueSupport =
+            SiftSupport(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset).count(Matx33d(c.F));
+        if (trueSupport < std::max(8, certainSupport((int)c.ratios.size()))) continue;
+        reachable++;
+        Mat mask, paperMask;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+        const Mat paperF = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, paperMask, paper);
+        EXPECT_FALSE(F.empty()) << "seed " << s << ": the true F has " << trueSupport << " supporters";
+        if (F.empty()) continue;
+        expectValidBeemModel(c, F, mask, params.threshold);
+        EXPECT_TRUE(isSuccess(c, mask)) << "seed " << s;
+        solved += isSuccess(c, mask);
+        solvedByPaper += !paperF.empty() && isSuccess(c, paperMask);
+    }
+    EXPECT_GE(reachable, 5) << "too few scenes in which a model must be returned for the test to tell";
+    EXPECT_EQ(reachable, solved);
+    EXPECT_LT(solvedByPaper, reachable)
+        << "the paper's local exploration solves every scene: the test cannot tell";
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 TEST(BEEM_API, bad_input_throws_naming_the_argument) {

@@ -156,6 +156,7 @@ Model BEEMSearch::run(BEEMReport& report) {
     };
     const double badFraction = sprtBadFraction(n);
     int certain = 0;  // certainSupport, once looked up
+    const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
 
     while (report.iterations < params_.maxIterations) {
         // Model quality estimation chooses the state: local exploration with probability P_q;
@@ -237,6 +238,29 @@ Model BEEMSearch::run(BEEMReport& report) {
             const bool confirmingNonDegenerate = confirming && !shape.degenerate;
             exploitation.run(candidate, rng, report.iterations, params_.maxIterations,
                              confirmingNonDegenerate ? &best.support : nullptr);
+            if (candidate.support.size() > best.support.size()) {
+                best = candidate;
+                bestUpdated(best);
+                bestVersion++;
+                updated = true;
+            }
+        }
+
+        // A small S_best is also fitted whole, with the extra: half of it, as the local sample
+        // holds, does not generalise. At N = 100 and 10% inliers the scenes' true supports are 9-10
+        // SIFT correspondences of 2-8 px; over 2000 random subsets of one such scene's 9 inliers a fit
+        // on four never found more than 7 supporters, on seven all 9 in 37%, on all 9 always. Not
+        // once S_best has been assessed degenerate: there the whole fit also grew chance supports
+        // past the true one (on the dominant-plane scene of final_model_keeps_a_small_support, seed
+        // 4, an S_best of 11 against the true F's 10, which the refinement then rejected).
+        const bool assessedDegenerate = assessedVersion == bestVersion && shape.degenerate;
+        if (local && wholeSmallBest && (int)best.support.size() < params_.maxInnerSample && !inBest_[extra] &&
+            !assessedDegenerate && modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 &&
+            scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {
+            candidate.F = F[0];
+            candidate.support.swap(members);
+            report.exploitations++;
+            exploitation.run(candidate, rng, report.iterations, params_.maxIterations, nullptr);
             if (candidate.support.size() > best.support.size()) {
                 best = candidate;
                 bestUpdated(best);

@@ -152,6 +152,16 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
             for (int k = 0; k < 4; k++)
                 pts.emplace_back(corr[i].x1(k), corr[i].y1(k), corr[i].x2(k), corr[i].y2(k));
         if (fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1) keepIfCheaper(fitted);
+        // A small support on or near a plane leaves a two-dimensional family of F's: the closest
+        // rank-2 matrix to one member of it can lose most of the support, where members of the
+        // family itself are of rank 2 already. At N = 100 and 10% inliers (scene seeds
+        // 300000-300299, which no test uses) 250 -> 262 successes of 300 without a plane and
+        // 257 -> 271 with one; the search's training sets 17912 -> 17925 of 18240.
+        if (support.size() < kWellPosedSupport) {
+            Eigen::Matrix3d pencil[3];
+            const int count = fundamentalPencil(pts.data(), (int)pts.size(), pencil);
+            for (int k = 0; k < count; k++) keepIfCheaper(pencil[k]);
+        }
     }
     // No fit to start from: the search's model is the start.
     if (!(cost < HUGE_VAL)) cost = sampsonCost(corr, F, thr2, inliers);

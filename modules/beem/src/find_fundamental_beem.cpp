@@ -31,6 +31,7 @@ BEEMParams::BEEMParams()
       exploitationRestartGain(0.01),
       exploitationSettledSamples(2),
       qualityFromGlobalSamples(true),
+      wholeSmallBestFit(true),
       detector(beem::DETECTOR_SIFT) {}
 
 Ptr<beem::RatioPrior> BEEMParams::usedRatioPrior() const {

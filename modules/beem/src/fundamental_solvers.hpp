@@ -19,6 +19,11 @@ int fundamental8pt(const PointPair* pairs, const double* weights, int n, bool en
 /** Seven-point algorithm on exactly seven pairs. Returns the number of real solutions (0..3). */
 int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]);
 
+/** The seven-point algorithm on n >= 7 pairs: the rank-2 members of the pencil spanned by the
+    two-dimensional least-squares null space of the normalized pairs (for n = 7, fundamental7pt).
+    Returns the number of real solutions (0..3), in pixel coordinates at unit norm. */
+int fundamentalPencil(const PointPair* pairs, int n, Eigen::Matrix3d F[3]);
+
 /** The epipolar residual r = x2^T F x1 of (x1, y1) <-> (x2, y2) and, in @p g, its squared gradient
     in the four coordinates: the Sampson distance is r / sqrt(g). */
 inline double epipolarResidual(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2,

@@ -49,6 +49,15 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
     return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
 }
 
+int modelFromWholeSet(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& set, int extra,
+                      std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
+    buffer.clear();
+    for (int i : set) addFour(corr[i], buffer);
+    if (extra >= 0) addFour(corr[extra], buffer);
+    if (buffer.size() < 8) return 0;
+    return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);
+}
+
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
                      SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F,
                      bool pointSamples) {

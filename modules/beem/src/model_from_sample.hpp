@@ -24,6 +24,12 @@ namespace detail {
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
                     std::vector<PointPair>& buffer, Eigen::Matrix3d F[3], bool pointSamples = false);
 
+/** The normalized eight-point fit, without the rank-2 constraint, to the four points of every
+    member of @p set and of @p extra (when >= 0): the 2-SIFT-NSC rule on a whole small set. Returns
+    0 or 1. */
+int modelFromWholeSet(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& set, int extra,
+                      std::vector<PointPair>& buffer, Eigen::Matrix3d& F);
+
 /** The linear fit on a support set (increasing indices): normalized eight-point with rank 2 on the
     centres, from @p moments moved to this set, or the 2-SIFT-NSC rule when the set has fewer than
     eight members (with @p pointSamples, no model then). Returns 0 or 1. */

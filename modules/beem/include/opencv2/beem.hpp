@@ -232,6 +232,20 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         257 of 300 against 249 without a plane and 259 against 258 with one. false gives the paper's
         count. Default true. */
     CV_PROP_RW bool qualityFromGlobalSamples;
+    /** @brief While S_best has fewer than maxInnerSample members, local exploration also fits all of
+        S_best and its extra correspondence (the four points of each, without the rank-2 constraint)
+        and exploits that model when it has more support than S_best.
+
+        A change to Algorithm 1, whose local sample holds half of S_best: on the small supports of
+        a low-rate scene with small keypoints, fits on half of the set do not generalise, and S_best
+        stops short of its inliers. Not once S_best has been assessed degenerate (a plane or a small
+        region), where whole fits also grew chance supports past the true one. Chosen on training
+        data: at N = 100 and 10% inliers on scene seeds 300000-300299 (which no test uses), 286 of
+        300 successes against 262 without a plane, 271 against 271 with one; on the search's
+        training sets (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000)
+        17930 of 18240 against 17925, with half the samples at N = 100 (no degeneracy 147 -> 76, a
+        dominant plane 174 -> 102). false gives the paper's local exploration. Default true. */
+    CV_PROP_RW bool wholeSmallBestFit;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
         beem::DETECTOR_SIFT, DETECTOR_ORB or DETECTOR_AKAZE), whose shipped priors are used where

@@ -1,0 +1,124 @@
+// This file is part of the beem module. See README.md at the top of the repository.
+//
+// The seven-point algorithm on n >= 7 pairs (fundamentalPencil): the rank-2 members of the
+// two-dimensional least-squares null space, which the final refinement tries on small supports.
+#include "test_precomp.hpp"
+
+// The solver is internal to the library (its symbols are hidden): its source is compiled into the
+// test.
+#include "../src/fundamental_pencil.cpp"
+
+namespace opencv_test {
+namespace {
+
+using beem::detail::fundamentalPencil;
+using beem::detail::PointPair;
+
+// A random calibrated rig's F (x2^T F x1 = 0) and n projections of points in front of it, the
+// first @p offPlane of them anywhere in depth and the rest on one plane; @p sigma px of noise.
+Matx33d makeRig(RNG& rng, int n, int offPlane, double sigma, std::vector<PointPair>& pairs) {
+    const Matx33d K(600, 0, 320, 0, 600, 240, 0, 0, 1);
+    Matx33d R;
+    Rodrigues(Vec3d(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)), R);
+    const Vec3d t(rng.uniform(-1.0, 1.0), rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2));
+    const Matx33d tx(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0);
+    Matx33d F = K.inv().t() * tx * R * K.inv();
+    pairs.resize(n);
+    for (int i = 0; i < n; i++) {
+        const double x = rng.uniform(-3.0, 3.0), y = rng.uniform(-2.0, 2.0);
+        const double z = i < offPlane ? rng.uniform(5.0, 10.0) : 7.0 + 0.2 * x - 0.1 * y;
+        const Vec3d X(x, y, z), a = K * X, b = K * (R * X + t);
+        pairs[i] << a[0] / a[2] + rng.gaussian(sigma), a[1] / a[2] + rng.gaussian(sigma),
+            b[0] / b[2] + rng.gaussian(sigma), b[1] / b[2] + rng.gaussian(sigma);
+    }
+    return F * (1.0 / cv::norm(F));
+}
+
+double distanceUpToScale(const Eigen::Matrix3d& A, const Matx33d& B) {
+    Matx33d a;
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) a(r, c) = A(r, c);
+    a *= 1.0 / cv::norm(a);
+    const Matx33d b = B * (1.0 / cv::norm(B));
+    return std::min(cv::norm(a - b), cv::norm(a + b));
+}
+
+TEST(BEEM_Solvers, pencil_has_the_true_F_among_its_solutions_on_exact_points) {
+    RNG rng(41);
+    for (int trial = 0; trial < 30; trial++) {
+        std::vector<PointPair> pairs;
+        const int n = 7 + trial;
+        const Matx33d F = makeRig(rng, n, n, 0.0, pairs);
+        Eigen::Matrix3d solutions[3];
+        const int count = fundamentalPencil(pairs.data(), n, solutions);
+        ASSERT_GE(count, 1) << "n " << n;
+        ASSERT_LE(count, 3);
+        double best = 1e9;
+        for (int k = 0; k < count; k++) {
+            best = std::min(best, distanceUpToScale(solutions[k], F));
+            EXPECT_LT(std::abs(solutions[k].determinant()), 1e-9) << "n " << n;
+            EXPECT_NEAR(1.0, solutions[k].norm(), 1e-12);
+        }
+        EXPECT_LT(best, 1e-6) << "n " << n;
+    }
+}
+
+TEST(BEEM_Solvers, pencil_is_of_the_two_smallest_singular_vectors_on_noisy_near_planar_points) {
+    // Every solution is of rank 2 and, in the normalized frame, a combination of the design
+    // matrix's two right singular vectors of least singular value (computed here by SVD).
+    RNG rng(42);
+    int solved = 0;
+    for (int trial = 0; trial < 30; trial++) {
+        std::vector<PointPair> pairs;
+        const int n = 12 + trial, offPlane = 1 + trial % 3;
+        makeRig(rng, n, offPlane, 0.3, pairs);
+        Eigen::Matrix3d solutions[3];
+        const int count = fundamentalPencil(pairs.data(), n, solutions);
+        if (count == 0) continue;
+        solved++;
+        // The solver's normalization of each view (the subspace depends on it): centroid at 0, RMS
+        // distance sqrt(2).
+        Matx33d T[2];
+        for (int v = 0; v < 2; v++) {
+            double cx = 0, cy = 0, d2 = 0;
+            for (const PointPair& p : pairs) {
+                cx += p(2 * v) / n;
+                cy += p(2 * v + 1) / n;
+            }
+            for (const PointPair& p : pairs) {
+                const double dx = p(2 * v) - cx, dy = p(2 * v + 1) - cy;
+                d2 += (dx * dx + dy * dy) / n;
+            }
+            const double s = std::sqrt(2.0 / d2);
+            T[v] = Matx33d(s, 0, -s * cx, 0, s, -s * cy, 0, 0, 1);
+        }
+        Mat A(n, 9, CV_64F);
+        for (int i = 0; i < n; i++) {
+            const Vec3d a = T[0] * Vec3d(pairs[i](0), pairs[i](1), 1),
+                        b = T[1] * Vec3d(pairs[i](2), pairs[i](3), 1);
+            for (int r = 0; r < 3; r++)
+                for (int c = 0; c < 3; c++) A.at<double>(i, 3 * r + c) = b[r] * a[c];
+        }
+        Mat w, u, vt;
+        SVD::compute(A, w, u, vt, SVD::FULL_UV);
+        ASSERT_EQ(9, vt.rows);
+        for (int k = 0; k < count; k++) {
+            EXPECT_LT(std::abs(solutions[k].determinant()), 1e-9) << "trial " << trial;
+            // Back to the normalized frame, Fn = T2^-T F T1^-1 at unit norm: its part outside the
+            // span of the last two rows of vt.
+            Matx33d Fk;
+            for (int r = 0; r < 3; r++)
+                for (int c = 0; c < 3; c++) Fk(r, c) = solutions[k](r, c);
+            Matx33d Fn = T[1].inv().t() * Fk * T[0].inv();
+            Fn *= 1.0 / cv::norm(Fn);
+            const Mat f = Mat(Fn).reshape(1, 9);
+            Mat rest = f.clone();
+            for (int j = 7; j < 9; j++) rest -= vt.row(j).t() * vt.row(j).dot(f.t());
+            EXPECT_LT(cv::norm(rest), 1e-6) << "trial " << trial << ", solution " << k;
+        }
+    }
+    EXPECT_GE(solved, 25);
+}
+
+}  // namespace
+}  // namespace opencv_test
