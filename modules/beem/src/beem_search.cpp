@@ -155,6 +155,14 @@ Model BEEMSearch::run(BEEMReport& report) {
         return w < 1 ? logFailure / std::log(1.0 - (sampleSize == 2 ? w * w : std::pow(w, sampleSize))) : 0.0;
     };
     const double badFraction = sprtBadFraction(n);
+    // S_best takes an exploited candidate that has grown past it.
+    const auto keepIfBetter = [&]() {
+        if (candidate.support.size() <= best.support.size()) return false;
+        best = candidate;
+        bestUpdated(best);
+        bestVersion++;
+        return true;
+    };
     int certain = 0;  // certainSupport, once looked up
     const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
 
@@ -238,12 +246,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             const bool confirmingNonDegenerate = confirming && !shape.degenerate;
             exploitation.run(candidate, rng, report.iterations, params_.maxIterations,
                              confirmingNonDegenerate ? &best.support : nullptr);
-            if (candidate.support.size() > best.support.size()) {
-                best = candidate;
-                bestUpdated(best);
-                bestVersion++;
-                updated = true;
-            }
+            updated = keepIfBetter();
         }
 
         // A small S_best is also fitted whole, with the extra: half of it, as the local sample
@@ -261,12 +264,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             candidate.support.swap(members);
             report.exploitations++;
             exploitation.run(candidate, rng, report.iterations, params_.maxIterations, nullptr);
-            if (candidate.support.size() > best.support.size()) {
-                best = candidate;
-                bestUpdated(best);
-                bestVersion++;
-                updated = true;
-            }
+            updated |= keepIfBetter();
         }
 
         // P_q = P_om^I, with P_om computed again only when the best support changes: for a small
