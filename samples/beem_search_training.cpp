@@ -20,14 +20,20 @@
 // by global samples instead of being grown by local exploration. 0.02, 0.015 and 0.0126 lost 11,
 // 18 and 24.
 // --unrelated=U sets BEEMParams::unrelatedInlierRate (0: every scene is searched).
+// --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
+// directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
+// per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
+// the best supports.
 //
 // A constant of the search that is compiled in (SupportDegeneracy's, or the bar of local
 // exploration in beem_search.cpp) is checked by changing it, rebuilding and running this again.
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <opencv2/beem.hpp>
 
 #include "beem_eval/evaluation.hpp"
+#include "beem_eval/real_scenes.hpp"
 #include "beem_eval/synthetic_scene.hpp"
 
 using namespace cv;
@@ -59,14 +65,16 @@ const TrainingSet kSets[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const CommandLineParser parser(argc, argv,
-                                   "{help h | | print this help}"
-                                   "{scale | 1 | scenes per set, times the default (1 to 12)}"
-                                   "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}"
-                                   "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}"
-                                   "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
-                                   "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
-                                   "{search-seed | 0 | added to each BEEMParams::randomSeed}");
+    const CommandLineParser parser(
+        argc, argv,
+        "{help h | | print this help}"
+        "{scale | 1 | scenes per set, times the default (1 to 12)}"
+        "{settled | -1 | BEEMParams::exploitationSettledSamples (-1: its default)}"
+        "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}"
+        "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
+        "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
+        "{search-seed | 0 | added to each BEEMParams::randomSeed}"
+        "{real-pairs | false | also the prior's training image pairs (needs opencv-doc)}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
         parser.printMessage();
@@ -135,5 +143,51 @@ int main(int argc, char** argv) {
         allRuns += set.runs;
     }
     std::printf("| all | %d / %d | %d | | %.1f |\n", allGood, allRuns, allEmpty, allSamples / allRuns);
+    if (parser.get<bool>("real-pairs")) {
+        const auto params = [&](int seed) {
+            BEEMParams p;
+            p.randomSeed = seed + searchSeed;
+            if (settled >= 0) p.exploitationSettledSamples = settled;
+            if (limit >= 0) p.outlierSupportLimit = limit;
+            if (unrelated >= 0) p.unrelatedInlierRate = unrelated;
+            if (whole >= 0) p.wholeSmallBestFit = whole != 0;
+            return p;
+        };
+        std::vector<std::pair<std::string, std::string>> unrelatedPairs;
+        for (const auto& u : beem::priorTrainingUnrelatedPairs()) {
+            unrelatedPairs.push_back(u);
+            unrelatedPairs.emplace_back(u.second, u.first);
+        }
+        std::printf("\n| training image pair | usable N | alpha-hat | runs with a model | best supports |\n");
+        std::printf("| --- | ---: | ---: | ---: | --- |\n");
+        int wrong = 0;
+        for (int kind = 0; kind < 2; kind++) {
+            const auto& pairs = kind == 0 ? unrelatedPairs : beem::priorTrainingRealPairs();
+            for (const auto& pair : pairs) {
+                // The SIFT matches of the two images (the real pairs' geometry is not known here: their
+                // rows say whether a model is found, not whether it is right).
+                const std::string dir = beem::sampleDataDir() + "/";
+                const beem::TwoViewCase c =
+                    beem::usableSubset(beem::makeUnrelatedCase(dir + pair.first, dir + pair.second));
+                int models = 0, lo = INT_MAX, hi = 0;
+                double alpha = 0;
+                for (int seed = 0; seed < 10; seed++) {
+                    BEEMReport report;
+                    models += !findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(),
+                                                      params(seed), report)
+                                   .empty();
+                    lo = std::min(lo, report.bestSupport);
+                    hi = std::max(hi, report.bestSupport);
+                    alpha = report.estimatedInlierRate;
+                }
+                if (kind == 0) wrong += models;
+                std::printf("| %s %s / %s | %zu | %.3f | %d / 10 | %d-%d |\n",
+                            kind == 0 ? "unrelated" : "real", pair.first.c_str(), pair.second.c_str(),
+                            c.ratios.size(), alpha, models, lo, hi);
+            }
+        }
+        std::printf("\nModels returned on unrelated pairs: %d of %zu runs\n", wrong,
+                    10 * unrelatedPairs.size());
+    }
     return 0;
 }

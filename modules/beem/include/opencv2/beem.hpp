@@ -121,9 +121,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         related. Without this rule only P_q and the eight-inlier minimum stand between a chance model
         and the caller, and on unrelated pairs with repeated texture both let models through: on the
         prior's unrelated training pairs (beem::priorTrainingUnrelatedPairs, both directions, seeds
-        0-9) the search returned a model on 2 of 24 (board / rubberwhale1 with a support of 20 of 68,
-        aero3 / squirrel_cls with 8-9 of 65); alpha-hat was 0.000 and 0.043 there. Only with ratios
-        (the prior fit). Default 0.05. */
+        0-9; `beem_search_training --real-pairs --unrelated=0`) the search returns a model in 24 of
+        240 runs (board / rubberwhale1 with a support of 20 of 68, aero3 / squirrel_cls with 8-10 of
+        65, building / starry_night), 20 before wholeSmallBestFit and the refinement's pencil for
+        small supports; alpha-hat is at most 0.043 on those pairs, and with the rule no run returns
+        a model. Only with ratios (the prior fit); set 0 to search every input. Default 0.05. */
     CV_PROP_RW double unrelatedInlierRate;
     /** @brief When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the
         inlier ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
