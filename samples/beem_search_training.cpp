@@ -20,6 +20,11 @@
 // by global samples instead of being grown by local exploration. 0.02, 0.015 and 0.0126 lost 11,
 // 18 and 24.
 // --unrelated=U sets BEEMParams::unrelatedInlierRate (0: every scene is searched).
+// --cell=N,rate,share runs one cell of the benchmark's kind instead of the sets (a dominant plane
+// holding the share, a general scene at share 0; searched with BEEMParams::randomSeed = scene seed
+// - 1 + search seed, as scripts/benchmark.sh does) on scene seeds --cell-seeds=FIRST-LAST, which
+// should be 300000 or more so that no test or benchmark scene is among them. The N = 100, 10%
+// cells on seeds 300000-300999 chose BEEMParams::wholeSmallBestFit and the refinement's pencil.
 // --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
 // directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
 // per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
@@ -74,7 +79,9 @@ int main(int argc, char** argv) {
         "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
         "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
         "{search-seed | 0 | added to each BEEMParams::randomSeed}"
-        "{real-pairs | false | also the prior's training image pairs (needs opencv-doc)}");
+        "{real-pairs | false | also the prior's training image pairs (needs opencv-doc)}"
+        "{cell | | N,rate,share: one benchmark-like cell instead of the sets}"
+        "{cell-seeds | 300000-300999 | FIRST-LAST scene seeds of --cell}");
     if (parser.has("help")) {
         std::printf("beem_search_training: BEEM's success and time on the search's training sets\n");
         parser.printMessage();
@@ -90,6 +97,50 @@ int main(int argc, char** argv) {
         return 1;
     }
     setNumThreads(1);
+    const auto withOptions = [&](int seed) {
+        BEEMParams p;
+        p.randomSeed = seed + searchSeed;
+        if (settled >= 0) p.exploitationSettledSamples = settled;
+        if (limit >= 0) p.outlierSupportLimit = limit;
+        if (unrelated >= 0) p.unrelatedInlierRate = unrelated;
+        if (whole >= 0) p.wholeSmallBestFit = whole != 0;
+        return p;
+    };
+    const std::string cell = parser.get<std::string>("cell");
+    if (!cell.empty()) {
+        int n = 0, first = 0, last = -1;
+        double rate = 0, share = 0;
+        if (std::sscanf(cell.c_str(), "%d,%lf,%lf", &n, &rate, &share) != 3 ||
+            std::sscanf(parser.get<std::string>("cell-seeds").c_str(), "%d-%d", &first, &last) != 2 ||
+            first > last) {
+            std::fprintf(stderr, "beem_search_training: --cell=N,rate,share and --cell-seeds=FIRST-LAST\n");
+            return 1;
+        }
+        int good = 0, empty = 0;
+        double samples = 0;
+        for (int seed = first; seed <= last; seed++) {
+            beem::SyntheticSceneParams p;
+            p.numCorrespondences = n;
+            p.inlierRate = rate;
+            p.degenerateShare = share;
+            p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
+            p.seed = (uint64)seed;
+            const beem::TwoViewCase c = beem::usableSubset(beem::makeSyntheticScene(p));
+            Mat mask;
+            BEEMReport report;
+            const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask,
+                                                 withOptions(seed - 1), report);
+            good += !F.empty() && beem::isSuccess(c, mask);
+            empty += F.empty();
+            samples += report.iterations;
+        }
+        const int runs = last - first + 1;
+        std::printf(
+            "N = %d, inlier rate %g, degenerate share %g, seeds %d-%d: success %d / %d, no model %d, "
+            "mean samples %.1f\n",
+            n, rate, share, first, last, good, runs, empty, samples / runs);
+        return 0;
+    }
     int allGood = 0, allRuns = 0, allEmpty = 0;
     double allSamples = 0;
     std::printf(
@@ -117,12 +168,7 @@ int main(int argc, char** argv) {
                 p.seed += 500;
                 c = beem::usableSubset(beem::makeSyntheticScene(p));
             }
-            BEEMParams params;
-            params.randomSeed = i + searchSeed;
-            if (settled >= 0) params.exploitationSettledSamples = settled;
-            if (limit >= 0) params.outlierSupportLimit = limit;
-            if (unrelated >= 0) params.unrelatedInlierRate = unrelated;
-            if (whole >= 0) params.wholeSmallBestFit = whole != 0;
+            const BEEMParams params = withOptions(i);
             Mat mask;
             BEEMReport report;
             TickMeter tm;
@@ -144,15 +190,6 @@ int main(int argc, char** argv) {
     }
     std::printf("| all | %d / %d | %d | | %.1f |\n", allGood, allRuns, allEmpty, allSamples / allRuns);
     if (parser.get<bool>("real-pairs")) {
-        const auto params = [&](int seed) {
-            BEEMParams p;
-            p.randomSeed = seed + searchSeed;
-            if (settled >= 0) p.exploitationSettledSamples = settled;
-            if (limit >= 0) p.outlierSupportLimit = limit;
-            if (unrelated >= 0) p.unrelatedInlierRate = unrelated;
-            if (whole >= 0) p.wholeSmallBestFit = whole != 0;
-            return p;
-        };
         std::vector<std::pair<std::string, std::string>> unrelatedPairs;
         for (const auto& u : beem::priorTrainingUnrelatedPairs()) {
             unrelatedPairs.push_back(u);
@@ -174,7 +211,7 @@ int main(int argc, char** argv) {
                 for (int seed = 0; seed < 10; seed++) {
                     BEEMReport report;
                     models += !findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, noArray(),
-                                                      params(seed), report)
+                                                      withOptions(seed), report)
                                    .empty();
                     lo = std::min(lo, report.bestSupport);
                     hi = std::max(hi, report.bestSupport);

@@ -150,8 +150,8 @@ TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
 // of BEEM runs (seeds 0 .. seeds-1) that returned a model anyway, and checks that each of them
 // ended on the prior's verdict (BEEMParams::unrelatedInlierRate), not by chance in the search.
 // The search with that rule off is run too, and what it returns printed: it is not asserted, since
-// on repeated texture the search alone returns chance models (graf1 / left01 4 of 10 runs, left01 /
-// graf1 9 of 10, once the small-support rules, BEEMParams::wholeSmallBestFit and the refinement's
+// on repeated texture the search alone returns chance models (graf1 / left01 2 of 10 runs, left01 /
+// graf1 10 of 10, once the small-support rules, BEEMParams::wholeSmallBestFit and the refinement's
 // pencil, were added; none before them, when only the eight-inlier minimum kept them out).
 int modelsOnUnrelatedPair(const std::string& image1, const std::string& image2, double scale2, int seeds,
                           std::string& name) {

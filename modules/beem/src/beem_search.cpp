@@ -32,6 +32,18 @@ double sprtBadFraction(int n) {
 // support is above 100 samples, so the lookup never comes too late for it.
 const int kCertainSupportLookup = 100;
 
+// The samples after which local exploration also fits a small S_best whole
+// (BEEMParams::wholeSmallBestFit): a search that has not grown S_best past N_F by then is stuck on a
+// small support. Sooner, the whole fits also ran in searches that were about to grow S_best by
+// themselves: from the first sample, 15% more samples at N = 300 and 10% inliers (417 against 363
+// over the benchmark's ten scenes) and 10% more instructions. On the training sets
+// (beem_search_training --scale=12, four search seeds) after 0, 50, 100 and 200 samples: 17930,
+// 17938, 17926 and 17927 of 18240; at N = 100 and 10% inliers on seeds 300000-300299, 286, 287,
+// 283 and 282 of 300 without a plane, 271, 271, 273 and 273 with one; on seeds 300000-300999
+// after 0 and 50 samples 941 and 951 of 1000 without a plane, 888 and 894 with one (904 and 901
+// without whole fits).
+const int kWholeFitAfter = 50;
+
 // The smallest best support whose P_om is 1, that is of a model the search could return whatever
 // the number of samples; n + 1 when not even all of C would be. P_om does not decrease with the
 // support.
@@ -255,10 +267,12 @@ Model BEEMSearch::run(BEEMReport& report) {
         // on four never found more than 7 supporters, on seven all 9 in 37%, on all 9 always. Not
         // once S_best has been assessed degenerate: there the whole fit also grew chance supports
         // past the true one (on the dominant-plane scene of final_model_keeps_a_small_support, seed
-        // 4, an S_best of 11 against the true F's 10, which the refinement then rejected).
+        // 4, an S_best of 11 against the true F's 10, which the refinement then rejected). Nor in
+        // the first kWholeFitAfter samples.
         const bool assessedDegenerate = assessedVersion == bestVersion && shape.degenerate;
         if (local && wholeSmallBest && (int)best.support.size() < params_.maxInnerSample && !inBest_[extra] &&
-            !assessedDegenerate && modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 &&
+            !assessedDegenerate && report.iterations >= kWholeFitAfter &&
+            modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 &&
             scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {
             candidate.F = F[0];
             candidate.support.swap(members);

@@ -78,6 +78,13 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
 // times the eight-point minimum.
 const size_t kWellPosedSupport = 64;
 
+// The supports whose refinement also tries the pencil of their four points (below): twice the
+// eight-point minimum. On the training sets (beem_search_training, four search seeds) and on the
+// N = 100 scenes of seeds 300000-300299 the pencil below 16, 32 or 64 members gives the same
+// successes (17930 of 18240; 286 and 271 of 300), below 9 fewer (282 and 260); at 64 it cost 10%
+// more instructions a call at N = 300 and 20% inliers, where the supports have 40-50 members.
+const size_t kPencilSupport = 16;
+
 // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8, then
 // 1e-11); once a step gains less than this share of the cost, the next ones gain less still. On 120
 // synthetic scenes (seeds from 200000, no test uses them; N = 300-3000, 30-90% inliers) 1e-4
@@ -156,8 +163,9 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         // rank-2 matrix to one member of it can lose most of the support, where members of the
         // family itself are of rank 2 already. At N = 100 and 10% inliers (scene seeds
         // 300000-300299, which no test uses) 250 -> 262 successes of 300 without a plane and
-        // 257 -> 271 with one; the search's training sets 17912 -> 17925 of 18240.
-        if (support.size() < kWellPosedSupport) {
+        // 257 -> 271 with one; the search's training sets 17912 -> 17925 of 18240. Only below
+        // kPencilSupport members.
+        if (support.size() < kPencilSupport) {
             Eigen::Matrix3d pencil[3];
             const int count = fundamentalPencil(pts.data(), (int)pts.size(), pencil);
             for (int k = 0; k < count; k++) keepIfCheaper(pencil[k]);

@@ -121,7 +121,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         related. Without this rule only P_q and the eight-inlier minimum stand between a chance model
         and the caller, and on unrelated pairs with repeated texture both let models through: on the
         prior's unrelated training pairs (beem::priorTrainingUnrelatedPairs, both directions, seeds
-        0-9; `beem_search_training --real-pairs --unrelated=0`) the search returns a model in 24 of
+        0-9; `beem_search_training --real-pairs --unrelated=0`) the search returns a model in 26 of
         240 runs (board / rubberwhale1 with a support of 20 of 68, aero3 / squirrel_cls with 8-10 of
         65, building / starry_night), 20 before wholeSmallBestFit and the refinement's pencil for
         small supports; alpha-hat is at most 0.043 on those pairs, and with the rule no run returns
@@ -240,13 +240,16 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 
         A change to Algorithm 1, whose local sample holds half of S_best: on the small supports of
         a low-rate scene with small keypoints, fits on half of the set do not generalise, and S_best
-        stops short of its inliers. Not once S_best has been assessed degenerate (a plane or a small
-        region), where whole fits also grew chance supports past the true one. Chosen on training
-        data: at N = 100 and 10% inliers on scene seeds 300000-300299 (which no test uses), 286 of
-        300 successes against 262 without a plane, 271 against 271 with one; on the search's
-        training sets (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000)
-        17930 of 18240 against 17925, with half the samples at N = 100 (no degeneracy 147 -> 76, a
-        dominant plane 174 -> 102). false gives the paper's local exploration. Default true. */
+        stops short of its inliers. Only after the first 50 samples (a search that has grown S_best
+        past maxInnerSample by then does not need it), and not once S_best has been assessed
+        degenerate (a plane or a small region), where whole fits also grew chance supports past the
+        true one. Chosen on training data: at N = 100 and 10% inliers on scene seeds
+        300000-300999 (which no test uses), 951 of 1000 successes against 904 without a plane,
+        894 against 901 with one; on the search's training sets (`beem_search_training
+        --scale=12`, search seeds 0, 7000, 13000 and 29000) 17938 of 18240 against 17925. With the
+        refinement's pencil for small supports, added with it, the N = 100 training sets need less
+        than half the samples (no degeneracy 147 -> 69, a dominant plane 174 -> 108). false gives
+        the paper's local exploration. Default true. */
     CV_PROP_RW bool wholeSmallBestFit;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
