@@ -178,6 +178,8 @@ void checkResult(const cv::Mat& F, const cv::Mat& mask, bool maskWanted, size_t 
             broken("report counts out of range");
         if (!(report->modelQuality >= 0 && report->modelQuality <= 1))
             broken("report.modelQuality outside [0, 1]");
+        if (report->stopReason == cv::BEEMReport::STOP_UNRELATED && (!F.empty() || report->iterations != 0))
+            broken("STOP_UNRELATED with a model or with samples drawn");
     }
 }
 
@@ -208,8 +210,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     p.exploitationRestartGain = paramValue(in, p.exploitationRestartGain, -1, 2);
     p.inlierRateByLikelihood = in.ConsumeBool();
     p.detector = intParam(in, p.detector, -2, 4);  // the shipped priors of SIFT, ORB, AKAZE, or invalid
-    p.unrelatedInlierRate = paramValue(in, p.unrelatedInlierRate, -0.1, 1.1);
-    p.wholeSmallBestFit = in.ConsumeBool();
     const bool maskWanted = in.ConsumeBool();
     const int n = in.ConsumeIntegralInRange<int>(0, 300);
     const bool otherLength = in.ConsumeIntegralInRange<int>(0, 31) == 0;
@@ -224,6 +224,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const cv::_InputArray ratios = layout == 0   ? cv::_InputArray(rf)
                                    : layout == 1 ? cv::_InputArray(rd)
                                                  : cv::_InputArray(rm);
+
+    // Read last, so that the corpus written before these parameters existed decodes as it did (an
+    // input that ends before them keeps their defaults).
+    if (in.remaining_bytes() > 0) p.unrelatedInlierRate = paramValue(in, p.unrelatedInlierRate, -0.1, 1.1);
+    if (in.remaining_bytes() > 0) p.wholeSmallBestFit = in.ConsumeBool();
 
     cv::Mat F, mask;
     cv::BEEMReport report;

@@ -5,11 +5,11 @@
 // several maxIterations. Run one scene per process, so that the peak resident size is that call's:
 //
 //   build/samples/beem_bounded_cost --n=100000 --rate=0.3 --max-iters=1000,10000,100000
-//   build/samples/beem_bounded_cost --n=100000 --rate=0 --unrelated=0
+//   build/samples/beem_bounded_cost --n=100000 --rate=0
 //
-// --unrelated=U sets BEEMParams::unrelatedInlierRate: random matches have alpha-hat 0, so by default
-// the call ends before the search (BEEMReport::STOP_UNRELATED); 0 searches them, which is what
-// bounds the cost of hopeless input whose ratios do not say so.
+// --unrelated=U sets BEEMParams::unrelatedInlierRate. This scene's random matches are searched
+// either way: its ratios are not drawn from the prior, and alpha-hat comes out above the default
+// 0.05. Real unrelated pairs mostly end before the search (BEEMReport::STOP_UNRELATED).
 // Prints one Markdown table row per maxIterations: the CPU and wall time (medians of --runs calls,
 // each on one thread: the CPU time is what the call costs, whatever else the machine runs), the samples
 // drawn, the stop reason, and the peak resident memory above the scene's own.

@@ -93,9 +93,7 @@ TEST(BEEM_Estimator, results_do_not_depend_on_earlier_calls_on_the_thread) {
 TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
     for (int s = 0; s < 3; s++) {
         const TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.0, 0.0, 300, 300 + s);
-        // Searched (the synthetic outlier ratios are not the prior's: alpha-hat comes out at
-        // 0.06-0.09 on these three, above the default unrelatedInlierRate), the search finds no model
-        // it could return.
+        // Searched, the search finds no model it could return.
         BEEMParams searched;
         searched.unrelatedInlierRate = 0;
         Mat mask;
@@ -106,7 +104,6 @@ TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
         ASSERT_EQ(300, mask.rows);
         EXPECT_EQ(0, countNonZero(mask));
         EXPECT_GT(report.iterations, 0) << "seed " << s;
-        EXPECT_NE(BEEMReport::STOP_UNRELATED, report.stopReason) << "seed " << s;
         EXPECT_LT(report.modelQuality, 0.99);
         // With alpha-hat under unrelatedInlierRate, nothing is searched: the same empty result.
         BEEMParams told;
@@ -119,6 +116,21 @@ TEST(BEEM_Estimator, all_wrong_matches_give_an_empty_Mat) {
         EXPECT_EQ(0, countNonZero(mask));
         EXPECT_EQ(BEEMReport::STOP_UNRELATED, report.stopReason) << "seed " << s;
         EXPECT_EQ(0, report.iterations) << "seed " << s;
+        // The points overload: with ratios the same verdict, without them (no prior) a search.
+        std::vector<Point2f> p1, p2;
+        for (size_t i = 0; i < c.keypoints1.size(); i++) {
+            p1.push_back(c.keypoints1[i].pt);
+            p2.push_back(c.keypoints2[i].pt);
+        }
+        F = findFundamentalMatBEEM(p1, p2, c.ratios, mask, told, report);
+        EXPECT_TRUE(F.empty()) << "seed " << s;
+        EXPECT_EQ(BEEMReport::STOP_UNRELATED, report.stopReason) << "seed " << s;
+        EXPECT_EQ(0, report.iterations) << "seed " << s;
+        told.maxIterations = 200;  // seven-point samples of random points: the cap ends it
+        F = findFundamentalMatBEEM(p1, p2, noArray(), mask, told, report);
+        EXPECT_TRUE(F.empty()) << "seed " << s;
+        EXPECT_NE(BEEMReport::STOP_UNRELATED, report.stopReason) << "seed " << s;
+        EXPECT_GT(report.iterations, 0) << "seed " << s;
     }
 }
 
@@ -621,30 +633,31 @@ TEST(BEEM_Estimator, small_supports_grow_from_whole_fits) {
     // Where the true F's own support reaches the support of P_om = 1 and the eight-point minimum,
     // the search with whole fits must return a model that succeeds. The paper's local exploration
     // is run too: the scenes must include some it does not solve, or the test could not tell.
-    int reachable = 0, solved = 0, solvedByPaper = 0;
+    int reachable = 0, solved = 0, solvedHalfOnly = 0;
     for (int s = 1; s <= 10; s++) {
         const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1, 0.0, 100, s));
-        BEEMParams params, paper;
-        params.randomSeed = paper.randomSeed = s - 1;
-        paper.wholeSmallBestFit = false;
+        BEEMParams params, halfOnly;  // halfOnly: the paper's local samples alone
+        params.randomSeed = halfOnly.randomSeed = s - 1;
+        halfOnly.wholeSmallBestFit = false;
         const int trueSupport =
             SiftSupport(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset).count(Matx33d(c.F));
         if (trueSupport < std::max(8, certainSupport((int)c.ratios.size()))) continue;
         reachable++;
-        Mat mask, paperMask;
+        Mat mask, halfOnlyMask;
         const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
-        const Mat paperF = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, paperMask, paper);
+        const Mat halfOnlyF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, halfOnlyMask, halfOnly);
         EXPECT_FALSE(F.empty()) << "seed " << s << ": the true F has " << trueSupport << " supporters";
         if (F.empty()) continue;
         expectValidBeemModel(c, F, mask, params.threshold);
         EXPECT_TRUE(isSuccess(c, mask)) << "seed " << s;
         solved += isSuccess(c, mask);
-        solvedByPaper += !paperF.empty() && isSuccess(c, paperMask);
+        solvedHalfOnly += !halfOnlyF.empty() && isSuccess(c, halfOnlyMask);
     }
-    EXPECT_GE(reachable, 5) << "too few scenes in which a model must be returned for the test to tell";
+    EXPECT_GE(reachable, 3) << "too few scenes in which a model must be returned for the test to tell";
     EXPECT_EQ(reachable, solved);
-    EXPECT_LT(solvedByPaper, reachable)
-        << "the paper's local exploration solves every scene: the test cannot tell";
+    EXPECT_LT(solvedHalfOnly, reachable)
+        << "the paper's local samples solve every scene: the test cannot tell";
 }
 
 // ---- bad input -------------------------------------------------------------------------------

@@ -6,6 +6,8 @@
 
 // The solver is internal to the library (its symbols are hidden): its source is compiled into the
 // test.
+#include <Eigen/SVD>
+
 #include "../src/fundamental_pencil.cpp"
 
 namespace opencv_test {
@@ -34,6 +36,13 @@ Matx33d makeRig(RNG& rng, int n, int offPlane, double sigma, std::vector<PointPa
     return F * (1.0 / cv::norm(F));
 }
 
+// The smallest singular value over the largest: 0 for rank 2, whatever the scale of the entries (a
+// determinant of a unit-norm F in pixels is small for any F).
+double rankDeficiency(const Eigen::Matrix3d& F) {
+    const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::Matrix3d>(F).singularValues();
+    return s(2) / s(0);
+}
+
 double distanceUpToScale(const Eigen::Matrix3d& A, const Matx33d& B) {
     Matx33d a;
     for (int r = 0; r < 3; r++)
@@ -56,7 +65,7 @@ TEST(BEEM_Solvers, pencil_has_the_true_F_among_its_solutions_on_exact_points) {
         double best = 1e9;
         for (int k = 0; k < count; k++) {
             best = std::min(best, distanceUpToScale(solutions[k], F));
-            EXPECT_LT(std::abs(solutions[k].determinant()), 1e-9) << "n " << n;
+            EXPECT_LT(rankDeficiency(solutions[k]), 1e-9) << "n " << n;
             EXPECT_NEAR(1.0, solutions[k].norm(), 1e-12);
         }
         EXPECT_LT(best, 1e-6) << "n " << n;
@@ -67,8 +76,9 @@ TEST(BEEM_Solvers, pencil_is_of_the_two_smallest_singular_vectors_on_noisy_near_
     // Every solution is of rank 2 and, in the normalized frame, a combination of the design
     // matrix's two right singular vectors of least singular value (computed here by SVD).
     RNG rng(42);
+    const int trials = 30;
     int solved = 0;
-    for (int trial = 0; trial < 30; trial++) {
+    for (int trial = 0; trial < trials; trial++) {
         std::vector<PointPair> pairs;
         const int n = 12 + trial, offPlane = 1 + trial % 3;
         makeRig(rng, n, offPlane, 0.3, pairs);
@@ -103,7 +113,7 @@ TEST(BEEM_Solvers, pencil_is_of_the_two_smallest_singular_vectors_on_noisy_near_
         SVD::compute(A, w, u, vt, SVD::FULL_UV);
         ASSERT_EQ(9, vt.rows);
         for (int k = 0; k < count; k++) {
-            EXPECT_LT(std::abs(solutions[k].determinant()), 1e-9) << "trial " << trial;
+            EXPECT_LT(rankDeficiency(solutions[k]), 1e-9) << "trial " << trial;
             // Back to the normalized frame, Fn = T2^-T F T1^-1 at unit norm: its part outside the
             // span of the last two rows of vt.
             Matx33d Fk;
@@ -117,7 +127,8 @@ TEST(BEEM_Solvers, pencil_is_of_the_two_smallest_singular_vectors_on_noisy_near_
             EXPECT_LT(cv::norm(rest), 1e-6) << "trial " << trial << ", solution " << k;
         }
     }
-    EXPECT_GE(solved, 25);
+    // The cubic has a real root whenever the pencil is found: every trial has a solution.
+    EXPECT_EQ(trials, solved);
 }
 
 }  // namespace

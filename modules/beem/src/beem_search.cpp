@@ -32,7 +32,7 @@ double sprtBadFraction(int n) {
 // support is above 100 samples, so the lookup never comes too late for it.
 const int kCertainSupportLookup = 100;
 
-// The samples after which local exploration also fits a small S_best whole
+// The sample from which local exploration also fits a small S_best whole
 // (BEEMParams::wholeSmallBestFit): a search that has not grown S_best past N_F by then is stuck on a
 // small support. Sooner, the whole fits also ran in searches that were about to grow S_best by
 // themselves: from the first sample, 15% more samples at N = 300 and 10% inliers (417 against 363
@@ -267,12 +267,15 @@ Model BEEMSearch::run(BEEMReport& report) {
         // on four never found more than 7 supporters, on seven all 9 in 37%, on all 9 always. Not
         // once S_best has been assessed degenerate: there the whole fit also grew chance supports
         // past the true one (on the dominant-plane scene of final_model_keeps_a_small_support, seed
-        // 4, an S_best of 11 against the true F's 10, which the refinement then rejected). Nor in
-        // the first kWholeFitAfter samples.
+        // 4, an S_best of 11 against the true F's 10, which the refinement then rejected). Nor
+        // before sample kWholeFitAfter. Screened by the sequential test as the state's own
+        // hypotheses are.
         const bool assessedDegenerate = assessedVersion == bestVersion && shape.degenerate;
-        if (local && wholeSmallBest && (int)best.support.size() < params_.maxInnerSample && !inBest_[extra] &&
-            !assessedDegenerate && report.iterations >= kWholeFitAfter &&
+        if (local && wholeSmallBest && extra >= 0 && (int)best.support.size() < params_.maxInnerSample &&
+            !inBest_[extra] && !assessedDegenerate && report.iterations >= kWholeFitAfter &&
             modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 &&
+            !(screen && epsilon > 0 && epsilon < 1 &&
+              !scorer_.sequentialTest(F[0], epsilon, badFraction * epsilon, kSprtLogA)) &&
             scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {
             candidate.F = F[0];
             candidate.support.swap(members);

@@ -79,10 +79,11 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
 const size_t kWellPosedSupport = 64;
 
 // The supports whose refinement also tries the pencil of their four points (below): twice the
-// eight-point minimum. On the training sets (beem_search_training, four search seeds) and on the
-// N = 100 scenes of seeds 300000-300299 the pencil below 16, 32 or 64 members gives the same
-// successes (17930 of 18240; 286 and 271 of 300), below 9 fewer (282 and 260); at 64 it cost 10%
-// more instructions a call at N = 300 and 20% inliers, where the supports have 40-50 members.
+// eight-point minimum. Measured with whole fits from the first sample (kWholeFitAfter 0), on the
+// training sets (beem_search_training, four search seeds) and on the N = 100 scenes of seeds
+// 300000-300299: the pencil below 16, 32 or 64 members gives the same successes (17930 of 18240;
+// 286 and 271 of 300), below 9 fewer (282 and 260); at 64 it cost 10% more instructions a call at
+// N = 300 and 20% inliers, where the supports have 40-50 members.
 const size_t kPencilSupport = 16;
 
 // The iteration converges fast (measured: the cost falls by a relative 1e-5, then 1e-8, then

@@ -23,6 +23,15 @@ void setCentresAndExtra(const std::vector<SiftCorrespondence>& corr, const std::
 }
 }  // namespace
 
+int modelFromWholeSet(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& set, int extra,
+                      std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
+    buffer.clear();
+    for (int i : set) addFour(corr[i], buffer);
+    if (extra >= 0) addFour(corr[extra], buffer);
+    if (buffer.size() < 8) return 0;
+    return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);
+}
+
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
                     std::vector<PointPair>& buffer, Eigen::Matrix3d F[3], bool pointSamples) {
     buffer.clear();
@@ -35,11 +44,7 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
         return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
     }
     if (size < 2) return 0;
-    if (size < 7) {
-        for (int i : sample) addFour(corr[i], buffer);
-        if (extra >= 0) addFour(corr[extra], buffer);
-        return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F[0]);
-    }
+    if (size < 7) return modelFromWholeSet(corr, sample, extra, buffer, F[0]);
     if (extra >= 0) {
         setCentresAndExtra(corr, sample, extra, buffer);
         return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
@@ -49,24 +54,12 @@ int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vect
     return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), true, F[0]);
 }
 
-int modelFromWholeSet(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& set, int extra,
-                      std::vector<PointPair>& buffer, Eigen::Matrix3d& F) {
-    buffer.clear();
-    for (int i : set) addFour(corr[i], buffer);
-    if (extra >= 0) addFour(corr[extra], buffer);
-    if (buffer.size() < 8) return 0;
-    return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);
-}
-
 int modelFromSupport(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
                      SupportMoments& moments, std::vector<PointPair>& buffer, Eigen::Matrix3d& F,
                      bool pointSamples) {
     buffer.clear();
     if (support.size() < 2 || (pointSamples && support.size() < 8)) return 0;
-    if (support.size() < 8) {
-        for (int i : support) addFour(corr[i], buffer);
-        return fundamental8pt(buffer.data(), nullptr, (int)buffer.size(), false, F);
-    }
+    if (support.size() < 8) return modelFromWholeSet(corr, support, -1, buffer, F);
     moments.moveTo(corr, support);
     if (!moments.valid()) return 0;
     return fundamentalFromNormalMatrix(moments.normalMatrix(), moments.normalization1(),

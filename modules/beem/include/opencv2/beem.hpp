@@ -112,7 +112,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         Default 20. */
     CV_PROP_RW int cdfPoints;
     /** @brief Lower bound on the inlier rate used in Bayes' rule, so that a collapsed alpha-hat
-        cannot turn the priors off. Default 0.05. */
+        cannot turn the priors off. At the default unrelatedInlierRate (the same 0.05) a call with
+        an alpha-hat below it is not searched, so the floor acts only when that is lowered.
+        Default 0.05. */
     CV_PROP_RW double minPriorInlierRate;
     /** @brief alpha-hat below which the two images are taken to be unrelated: no search, an empty
         Mat, BEEMReport::STOP_UNRELATED (0 turns the rule off).
@@ -125,7 +127,10 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         240 runs (board / rubberwhale1 with a support of 20 of 68, aero3 / squirrel_cls with 8-10 of
         65, building / starry_night), 20 before wholeSmallBestFit and the refinement's pencil for
         small supports; alpha-hat is at most 0.043 on those pairs, and with the rule no run returns
-        a model. Only with ratios (the prior fit); set 0 to search every input. Default 0.05. */
+        a model. Only with ratios (the prior fit); set 0 to search every input (then also consider
+        wholeSmallBestFit = false). A related pair whose alpha-hat collapses below it gets no model:
+        the ORB prior on graf's ORB matches (alpha 0.21, alpha-hat 0.01); none of the SIFT prior's
+        test pairs, clean or degraded. Default 0.05. */
     CV_PROP_RW double unrelatedInlierRate;
     /** @brief When the ratios do not fit the prior's mixture (a blurred or noisy pair shifts the
         inlier ratios up), fit a scale of the inlier ratio density together with alpha. Default true. */
@@ -240,15 +245,17 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 
         A change to Algorithm 1, whose local sample holds half of S_best: on the small supports of
         a low-rate scene with small keypoints, fits on half of the set do not generalise, and S_best
-        stops short of its inliers. Only after the first 50 samples (a search that has grown S_best
-        past maxInnerSample by then does not need it), and not once S_best has been assessed
-        degenerate (a plane or a small region), where whole fits also grew chance supports past the
-        true one. Chosen on training data: at N = 100 and 10% inliers on scene seeds
+        stops short of its inliers. Only from the 50th sample on (a search that has grown S_best
+        past maxInnerSample by then does not need it), only in 2-SIFT searches, and not once S_best
+        has been assessed degenerate (a plane or a small region), where whole fits also grew chance
+        supports past the true one. Chosen on training data: at N = 100 and 10% inliers on scene seeds
         300000-300999 (which no test uses), 951 of 1000 successes against 904 without a plane,
         894 against 901 with one; on the search's training sets (`beem_search_training
         --scale=12`, search seeds 0, 7000, 13000 and 29000) 17938 of 18240 against 17925. With the
-        refinement's pencil for small supports, added with it, the N = 100 training sets need less
-        than half the samples (no degeneracy 147 -> 69, a dominant plane 174 -> 108). false gives
+        refinement's pencil for small supports, added with it, the N = 100 training sets need about
+        half the samples (no degeneracy 147 -> 69, a dominant plane 174 -> 108). With
+        unrelatedInlierRate at 0, both rules also grow chance models on unrelated pairs with
+        repeated texture (see there): turn this off too when searching every input. false gives
         the paper's local exploration. Default true. */
     CV_PROP_RW bool wholeSmallBestFit;
 
