@@ -163,17 +163,14 @@ int modelsOnUnrelatedPair(const std::string& image1, const std::string& image2, 
     for (int seed = 0; seed < seeds; seed++) {
         const std::vector<MethodRun> runs = runAllMethods(name, usable, seed, 0.0);
         models += !runs[METHOD_BEEM].F.empty();
-        BEEMParams params, searched;
-        params.randomSeed = searched.randomSeed = seed;
+        EXPECT_EQ(BEEMReport::STOP_UNRELATED, runs[METHOD_BEEM].stopReason)
+            << name << ", seed " << seed << ": alpha-hat " << runs[METHOD_BEEM].estimatedInlierRate;
+        BEEMParams searched;
+        searched.randomSeed = seed;
         searched.unrelatedInlierRate = 0;
-        BEEMReport report;
-        findFundamentalMatBEEM(usable.keypoints1, usable.keypoints2, usable.ratios, noArray(), params,
-                               report);
-        EXPECT_EQ(BEEMReport::STOP_UNRELATED, report.stopReason)
-            << name << ", seed " << seed << ": alpha-hat " << report.estimatedInlierRate;
-        searchedModels += !findFundamentalMatBEEM(usable.keypoints1, usable.keypoints2, usable.ratios,
-                                                  noArray(), searched, report)
-                               .empty();
+        searchedModels +=
+            !findFundamentalMatBEEM(usable.keypoints1, usable.keypoints2, usable.ratios, noArray(), searched)
+                 .empty();
     }
     std::cout << name << ": searched with unrelatedInlierRate = 0, " << searchedModels << " of " << seeds
               << " runs return a model\n";

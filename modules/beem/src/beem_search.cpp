@@ -167,8 +167,11 @@ Model BEEMSearch::run(BEEMReport& report) {
         return w < 1 ? logFailure / std::log(1.0 - (sampleSize == 2 ? w * w : std::pow(w, sampleSize))) : 0.0;
     };
     const double badFraction = sprtBadFraction(n);
-    // S_best takes an exploited candidate that has grown past it.
-    const auto keepIfBetter = [&]() {
+    // Exploitation of the candidate (ending inside @p stopInside when given); S_best takes the result
+    // when it has grown past S_best.
+    const auto exploit = [&](const std::vector<int>* stopInside) {
+        report.exploitations++;
+        exploitation.run(candidate, rng, report.iterations, params_.maxIterations, stopInside);
         if (candidate.support.size() <= best.support.size()) return false;
         best = candidate;
         bestUpdated(best);
@@ -220,14 +223,17 @@ Model BEEMSearch::run(BEEMReport& report) {
         const bool hopeless = !local && certain > 0 && quality < 1.0 && (int)stateBest < certain;
         const bool screen = (params_.screenLocalHypotheses && quality >= 1.0) || hopeless;
         const double epsilon = hopeless ? std::min(1.0, (double)certain / n) : (double)stateBest / n;
+        // Whether the sequential test, where it runs, rejects a hypothesis (counted in the report).
+        const auto screenedOut = [&](const Eigen::Matrix3d& H) {
+            if (!(screen && epsilon > 0 && epsilon < 1) ||
+                scorer_.sequentialTest(H, epsilon, badFraction * epsilon, kSprtLogA))
+                return false;
+            report.sprtRejections++;
+            return true;
+        };
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
-            if (screen && epsilon > 0 && epsilon < 1) {
-                if (!scorer_.sequentialTest(F[m], epsilon, badFraction * epsilon, kSprtLogA)) {
-                    report.sprtRejections++;
-                    continue;
-                }
-            }
+            if (screenedOut(F[m])) continue;
             // Only a support above the state's best is of use; the count stops once it cannot be.
             const int bar = (int)std::max(stateBest, candidate.support.size());
             if (scorer_.score(F[m], &members, bar) > bar) {
@@ -249,16 +255,13 @@ Model BEEMSearch::run(BEEMReport& report) {
         const bool sameModel = confirming && sharedWithBest(candidate.support) >= kSameModelShare;
         if (!candidate.support.empty() && candidate.support.size() > stateBest && !sameModel) {
             stateBest = candidate.support.size();
-            report.exploitations++;
             // A confirming hypothesis of S_best's own model has a small raw support (5-19 of the 297
             // inliers at |C| = 1500, 10% inliers), which its run grows back to S_best through sets
             // inside it in 2-11 inner samples; the run ends at the first such set (N = 3000 and
             // 10000 at 10% inliers: 6% and 10% less time, the same inliers; training sets 4478 of
             // 4560 instead of 4477, repeated structure 457 of 480 instead of 456).
             const bool confirmingNonDegenerate = confirming && !shape.degenerate;
-            exploitation.run(candidate, rng, report.iterations, params_.maxIterations,
-                             confirmingNonDegenerate ? &best.support : nullptr);
-            updated = keepIfBetter();
+            updated = exploit(confirmingNonDegenerate ? &best.support : nullptr);
         }
 
         // A small S_best is also fitted whole, with the extra: half of it, as the local sample
@@ -273,15 +276,11 @@ Model BEEMSearch::run(BEEMReport& report) {
         const bool assessedDegenerate = assessedVersion == bestVersion && shape.degenerate;
         if (local && wholeSmallBest && extra >= 0 && (int)best.support.size() < params_.maxInnerSample &&
             !inBest_[extra] && !assessedDegenerate && report.iterations >= kWholeFitAfter &&
-            modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 &&
-            !(screen && epsilon > 0 && epsilon < 1 &&
-              !scorer_.sequentialTest(F[0], epsilon, badFraction * epsilon, kSprtLogA)) &&
+            modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 && !screenedOut(F[0]) &&
             scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {
             candidate.F = F[0];
             candidate.support.swap(members);
-            report.exploitations++;
-            exploitation.run(candidate, rng, report.iterations, params_.maxIterations, nullptr);
-            updated |= keepIfBetter();
+            updated |= exploit(nullptr);
         }
 
         // P_q = P_om^I, with P_om computed again only when the best support changes: for a small

@@ -314,10 +314,10 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
     Mat F;
     // Fewer than the eight-point minimum cannot give a model (one needs 8 inliers): no search.
     // Nor when the prior says that the images are unrelated.
-    const bool unrelated =
-        havePrior && corr.size() >= kMinimumInliers && fit.alpha < params.unrelatedInlierRate;
+    const bool enough = corr.size() >= kMinimumInliers;
+    const bool unrelated = enough && havePrior && fit.alpha < params.unrelatedInlierRate;
     if (unrelated) report.stopReason = BEEMReport::STOP_UNRELATED;
-    if (corr.size() >= kMinimumInliers && !unrelated) {
+    if (enough && !unrelated) {
         std::vector<double> pin;
         if (havePrior) {
             // A collapsed alpha-hat would make every P_in nearly equal to zero and the priors

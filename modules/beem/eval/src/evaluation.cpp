@@ -118,6 +118,7 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         mask.copyTo(run.mask);
         run.iterations = report.iterations;
         run.estimatedInlierRate = report.estimatedInlierRate;
+        run.stopReason = report.stopReason;
         run.milliseconds = tm.getTimeMilli();
         return run;
     }

@@ -44,6 +44,7 @@ struct MethodRun {
     double milliseconds = 0;
     int iterations = -1;              //!< samples drawn (BEEM only; -1 otherwise)
     double estimatedInlierRate = -1;  //!< BEEMReport::estimatedInlierRate (BEEM only; -1 otherwise)
+    int stopReason = -1;              //!< BEEMReport::stopReason (BEEM only; -1 otherwise)
 };
 
 /** @brief The point correspondences a cv::findFundamentalMat method is given: the keypoint centres
