@@ -24,7 +24,8 @@
 // holding the share, a general scene at share 0; searched with BEEMParams::randomSeed = scene seed
 // - 1 + search seed, as scripts/benchmark.sh does) on scene seeds --cell-seeds=FIRST-LAST, which
 // should be 300000 or more so that no test or benchmark scene is among them. The N = 100, 10%
-// cells on seeds 300000-300999 chose BEEMParams::wholeSmallBestFit and the refinement's pencil.
+// cells on seeds 300000-300999 chose BEEMParams::wholeSmallBestFit, the refinement's pencil and
+// BEEMParams::planeAndParallax (--parallax=0 turns it off).
 // --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
 // directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
 // per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
         "{limit | -1 | BEEMParams::outlierSupportLimit (-1: its default)}"
         "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
         "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
+        "{parallax | -1 | BEEMParams::planeAndParallax (0 or 1; -1: its default)}"
         "{search-seed | 0 | added to each BEEMParams::randomSeed}"
         "{real-pairs | false | also the prior's training image pairs (needs opencv-doc)}"
         "{cell | | N,rate,share: one benchmark-like cell instead of the sets}"
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
     const int scale = parser.get<int>("scale"), settled = parser.get<int>("settled");
     const double limit = parser.get<double>("limit"), unrelated = parser.get<double>("unrelated");
     const int whole = parser.get<int>("whole");
+    const int parallax = parser.get<int>("parallax");
     const int searchSeed = parser.get<int>("search-seed");
     if (scale < 1 || scale > 12) {
         std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
@@ -104,6 +107,7 @@ int main(int argc, char** argv) {
         if (limit >= 0) p.outlierSupportLimit = limit;
         if (unrelated >= 0) p.unrelatedInlierRate = unrelated;
         if (whole >= 0) p.wholeSmallBestFit = whole != 0;
+        if (parallax >= 0) p.planeAndParallax = parallax != 0;
         return p;
     };
     const std::string cell = parser.get<std::string>("cell");

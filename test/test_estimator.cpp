@@ -639,6 +639,8 @@ TEST(BEEM_Estimator, small_supports_grow_from_whole_fits) {
         BEEMParams params, halfOnly;  // halfOnly: the paper's local samples alone
         params.randomSeed = halfOnly.randomSeed = s - 1;
         halfOnly.wholeSmallBestFit = false;
+        halfOnly.planeAndParallax = false;  // which also completes small supports (four members on
+                                            // a homography are found on any scene)
         const int trueSupport =
             SiftSupport(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset).count(Matx33d(c.F));
         if (trueSupport < std::max(8, certainSupport((int)c.ratios.size()))) continue;
@@ -658,6 +660,51 @@ TEST(BEEM_Estimator, small_supports_grow_from_whole_fits) {
     EXPECT_EQ(reachable, solved);
     EXPECT_LT(solvedHalfOnly, reachable)
         << "the paper's local samples solve every scene: the test cannot tell";
+}
+
+TEST(BEEM_Estimator, small_planar_supports_are_completed_off_the_plane) {
+    // At N = 100 and 10% inliers with 70% of them on one plane, the true support is 6-7 members on
+    // the plane and 2-3 off it. A local sample (half of S_best and one extra) fixes the epipole
+    // along one line only, and a rank-2 fit of such a support can drop its members off the plane:
+    // S_best stops on the plane with one member off it, or is returned without a model.
+    // BEEMParams::planeAndParallax completes it by F = [e']_x H. Where the true F's own support
+    // reaches the support of P_om = 1 and the eight-point minimum, every search must succeed, with
+    // the inliers off the plane (isSuccess asks for half of them), unless its S_best has at least
+    // the true F's support (the plane and as many chance matches as there are inliers off it: the
+    // search maximises the support, and cannot tell them apart). Without the completion
+    // fewer must succeed, or the test could not tell.
+    int reachable = 0, solved = 0, solvedWithout = 0, ties = 0;
+    for (int s = 1; s <= 20; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_DOMINANT_PLANE, 0.1, 0.7, 100, s));
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s - 1;
+        without.planeAndParallax = false;
+        const SiftSupport support(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset);
+        const int trueSupport = support.count(Matx33d(c.F));
+        if (trueSupport < std::max(8, certainSupport((int)c.ratios.size()))) continue;
+        reachable++;
+        Mat mask, withoutMask;
+        BEEMReport report;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+        const Mat withoutF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without);
+        solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
+        EXPECT_FALSE(F.empty()) << "seed " << s << ": the true F has " << trueSupport << " supporters";
+        if (F.empty()) continue;
+        expectValidBeemModel(c, F, mask, params.threshold);
+        const bool success = isSuccess(c, mask);
+        EXPECT_TRUE(success || report.bestSupport >= trueSupport)
+            << "seed " << s << ": S_best has " << report.bestSupport << " members, the true F " << trueSupport
+            << " supporters";
+        solved += success;
+        ties += !success;
+    }
+    std::printf(
+        "planar small supports: %d reachable scenes, %d solved (%d with an S_best of the true "
+        "support or more that misses it), %d without the completion\n",
+        reachable, solved, ties, solvedWithout);
+    EXPECT_GE(reachable, 5) << "too few scenes in which a model must be returned for the test to tell";
+    EXPECT_LT(solvedWithout, solved) << "the completion solves no scene that the search without it does not";
 }
 
 // ---- bad input -------------------------------------------------------------------------------

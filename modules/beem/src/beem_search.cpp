@@ -1,6 +1,7 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include "beem_search.hpp"
 
+#include "plane_parallax.hpp"
 #include "precomp.hpp"
 
 namespace cv {
@@ -43,6 +44,20 @@ const int kCertainSupportLookup = 100;
 // after 0 and 50 samples 941 and 951 of 1000 without a plane, 888 and 894 with one (904 and 901
 // without whole fits).
 const int kWholeFitAfter = 50;
+
+// The supports that are completed off their plane (BEEMParams::planeAndParallax), and the
+// candidates whose pairs fix the epipoles tried. At N = 100 and 10% inliers with a plane (scene seeds
+// 300000-300999, which no test uses) 941 of 1000 successes for assessed degenerate supports alone,
+// 978 with the small ones from kWholeFitAfter on as well. Below 16 members the training sets
+// (beem_search_training --scale=12, search seed 0) gave 4512 of 4560, below 64 4525, but at twice the
+// time on the sets at N = 100 and N = 300 with a plane (0.22 -> 0.45 ms, 0.41 -> 0.81), and twice the
+// instructions on the benchmark's cell at N = 100, 20% inliers and a plane: the completion ran on
+// most of the supports that chance grew past 16. Pairs among the first 16, 24 and 32 candidates:
+// 980, 981 and 978 of the 1000 cell scenes, 961, 958 and 958 without a plane, 4510, 4510 and 4512
+// training scenes; 16 has a quarter of 32's pairs, which were 46% of a call's instructions on a
+// fast N = 100 search (scene seed 1, no plane).
+const int kParallaxSupport = 16;
+const int kParallaxPairs = 16;
 
 // The smallest best support whose P_om is 1, that is of a model the search could return whatever
 // the number of samples; n + 1 when not even all of C would be. P_om does not decrease with the
@@ -180,6 +195,8 @@ Model BEEMSearch::run(BEEMReport& report) {
     };
     int certain = 0;  // certainSupport, once looked up
     const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
+    const bool parallax = !pointSamples_ && params_.planeAndParallax;
+    int parallaxVersion = -1;  // the S_best last completed off its plane (counted by its updates)
 
     while (report.iterations < params_.maxIterations) {
         // Model quality estimation chooses the state: local exploration with probability P_q;
@@ -281,6 +298,35 @@ Model BEEMSearch::run(BEEMReport& report) {
             candidate.F = F[0];
             candidate.support.swap(members);
             updated |= exploit(nullptr);
+        }
+
+        // A small S_best that one plane mostly holds is also completed off the plane, once per
+        // S_best: F = [e']_x H for the plane's homography H and the epipole e' where the lines of
+        // two correspondences off the plane meet, the pair chosen among S_best's members off the
+        // plane and C \ S_best in decreasing P_in (plane_parallax.hpp; BEEMParams::planeAndParallax).
+        // Screened and exploited as the whole fit is. Once S_best has been assessed degenerate, or
+        // when it is smaller than N_F from sample kWholeFitAfter on (where P_q may never reach 1
+        // and the assessment never come).
+        const bool smallAfterWholeFits =
+            (int)best.support.size() < params_.maxInnerSample && report.iterations >= kWholeFitAfter;
+        if (local && parallax && parallaxVersion != bestVersion &&
+            (assessedDegenerate || smallAfterWholeFits) && (int)best.support.size() < kParallaxSupport) {
+            parallaxVersion = bestVersion;
+            Eigen::Matrix3d H;
+            if (supportPlane(corr_, best.support, params_.threshold, H)) {
+                members.clear();
+                for (int i : best.support)
+                    if (!onPlane(corr_[i], H, params_.threshold)) members.push_back(i);
+                for (int i : outsideByProbability_)
+                    if (!onPlane(corr_[i], H, params_.threshold)) members.push_back(i);
+                if (parallaxModel(corr_, H, members, kParallaxPairs, params_.threshold, F[0]) &&
+                    !screenedOut(F[0]) &&
+                    scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {
+                    candidate.F = F[0];
+                    candidate.support.swap(members);
+                    updated |= exploit(nullptr);
+                }
+            }
         }
 
         // P_q = P_om^I, with P_om computed again only when the best support changes: for a small

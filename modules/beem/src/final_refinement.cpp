@@ -2,6 +2,7 @@
 #include "final_refinement.hpp"
 
 #include "normal_matrix.hpp"
+#include "plane_parallax.hpp"
 #include "precomp.hpp"
 #include "support_moments.hpp"
 
@@ -114,7 +115,7 @@ Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
 
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
-                      Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints) {
+                      Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints, bool planeParallax) {
     const double thr2 = threshold * threshold;
     // The four points of each member pin down F where the centres alone cannot (a small or
     // clustered support); a large support that spans the scene does not need them, and with four
@@ -170,6 +171,21 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
             Eigen::Matrix3d pencil[3];
             const int count = fundamentalPencil(pts.data(), (int)pts.size(), pencil);
             for (int k = 0; k < count; k++) keepIfCheaper(pencil[k]);
+            // A small support that one plane mostly holds: the rank-2 fits above can drop its
+            // members off the plane, which F = [e']_x H keeps (plane_parallax.hpp). Only when the
+            // best start so far has lost a member. At N = 100 and 10% inliers with a plane (scene
+            // seeds 300000-300999) 894 -> 927 successes of 1000 (before the search's own
+            // completion), without one 951 -> 956; training sets 17938 -> 17941 of 18240.
+            size_t held = 0;
+            for (int i : support) held += std::binary_search(inliers.begin(), inliers.end(), i);
+            Eigen::Matrix3d H, parallax;
+            if (planeParallax && held < support.size() && supportPlane(corr, support, threshold, H)) {
+                std::vector<int> off;
+                for (int i : support)
+                    if (!onPlane(corr[i], H, threshold)) off.push_back(i);
+                if (parallaxModel(corr, H, off, (int)off.size(), threshold, parallax))
+                    keepIfCheaper(parallax);
+            }
         }
     }
     // No fit to start from: the search's model is the start.

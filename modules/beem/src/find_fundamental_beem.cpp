@@ -32,6 +32,7 @@ BEEMParams::BEEMParams()
       exploitationSettledSamples(2),
       qualityFromGlobalSamples(true),
       wholeSmallBestFit(true),
+      planeAndParallax(true),
       detector(beem::DETECTOR_SIFT) {}
 
 Ptr<beem::RatioPrior> BEEMParams::usedRatioPrior() const {
@@ -341,7 +342,7 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
         if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
             beem::detail::refineFinalModel(corr, best.F, best.support, !report.degenerateSupport,
                                            params.threshold, params.refineIterations, Fe, inliers,
-                                           !pointSamples) &&
+                                           !pointSamples, params.planeAndParallax) &&
             inliers.size() >= kMinimumInliers) {
             F.create(3, 3, CV_64F);
             for (int r = 0; r < 3; r++)

@@ -24,6 +24,20 @@ int fundamental7pt(const PointPair* pairs, Eigen::Matrix3d F[3]);
     Returns the number of real solutions (0..3), in pixel coordinates at unit norm. */
 int fundamentalPencil(const PointPair* pairs, int n, Eigen::Matrix3d F[3]);
 
+/** The homography x2 ~ H x1 through four pairs, in coordinates of order one (normalized). Returns the
+    number of solutions (1, or 0 when three of the points lie on a line in either view). */
+int homography4pt(const PointPair pairs[4], Eigen::Matrix3d& H);
+
+/** The least-squares homography x2 ~ H x1 of n >= 4 pairs (normalized DLT), at unit norm. Returns
+    the number of solutions (1, or 0 when the pairs do not determine one). */
+int homographyLeastSquares(const PointPair* pairs, int n, Eigen::Matrix3d& H);
+
+/** Plane and parallax (Hartley and Zisserman, section 13.3): F = [e']_x H for a scene plane's
+    homography H and n >= 2 pairs off that plane, e' the least-squares meeting point of their lines
+    x2 x (H x1). F is of rank 2 and holds every pair that H maps exactly. Returns the number of
+    solutions (1, or 0 when the lines do not fix e'), in pixel coordinates at unit norm. */
+int fundamentalPlaneParallax(const Eigen::Matrix3d& H, const PointPair* off, int n, Eigen::Matrix3d& F);
+
 /** The epipolar residual r = x2^T F x1 of (x1, y1) <-> (x2, y2) and, in @p g, its squared gradient
     in the four coordinates: the Sampson distance is r / sqrt(g). */
 inline double epipolarResidual(const Eigen::Matrix3d& F, double x1, double y1, double x2, double y2,

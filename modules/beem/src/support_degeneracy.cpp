@@ -5,6 +5,7 @@
 
 #include "normal_matrix.hpp"
 #include "precomp.hpp"
+#include "weighted_sampler.hpp"
 
 namespace cv {
 namespace beem {
@@ -57,25 +58,13 @@ NormalizedCentres normalizedCentres(const std::vector<SiftCorrespondence>& corr,
     return p;
 }
 
-// The homography through four correspondences; false when they do not determine one (three of
-// them on a line in either view). Each view's first three points, scaled so that they sum to its
-// fourth, are the columns of the matrix that maps the projective basis onto that view; H is the
-// second view's times the inverse of the first's. (A general 8 x 8 solve with full pivoting was a
-// third of the plane test's cost at |S| = 60.)
+// The homography through four correspondences (homography4pt); false when they do not determine
+// one (three of them on a line in either view).
 bool homographyFromFour(const NormalizedCentres& p, const int idx[4], Eigen::Matrix<double, 9, 1>& h) {
-    Eigen::Matrix3d basis[2];
-    for (int view = 0; view < 2; view++) {
-        const std::vector<double>& x = view ? p.x2 : p.x1;
-        const std::vector<double>& y = view ? p.y2 : p.y1;
-        Eigen::Matrix3d A;
-        for (int k = 0; k < 3; k++) A.col(k) << x[idx[k]], y[idx[k]], 1;
-        const double det = A.determinant();
-        // Centres at unit RMS distance: three on a line leave a determinant at rounding level.
-        if (!(std::abs(det) > 1e-10)) return false;
-        const Eigen::Vector3d scale = A.inverse() * Eigen::Vector3d(x[idx[3]], y[idx[3]], 1);
-        basis[view] = A * scale.asDiagonal();
-    }
-    const Eigen::Matrix3d H = basis[1] * basis[0].inverse();
+    PointPair pairs[4];
+    for (int k = 0; k < 4; k++) pairs[k] = PointPair(p.x1[idx[k]], p.y1[idx[k]], p.x2[idx[k]], p.y2[idx[k]]);
+    Eigen::Matrix3d H;
+    if (homography4pt(pairs, H) != 1) return false;
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++) h(3 * r + c) = H(r, c);
     return h.allFinite();
@@ -257,14 +246,7 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
     size_t best = 0;
     for (int s = 0; s < samples && best < enough; s++) {
         int idx[4];
-        for (int k = 0; k < 4; k++) {
-            bool repeated;
-            do {
-                idx[k] = rng.uniform(0, m);
-                repeated = false;
-                for (int l = 0; l < k; l++) repeated = repeated || idx[l] == idx[k];
-            } while (repeated);
-        }
+        drawFourDistinct(rng, m, idx);
         Eigen::Matrix<double, 9, 1> h;
         if (!homographyFromFour(p, idx, h)) continue;
         const HomographyTest test = homographyTest(h, thr2);

@@ -258,6 +258,27 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         repeated texture (see there): turn this off too when searching every input. false gives
         the paper's local exploration. Default true. */
     CV_PROP_RW bool wholeSmallBestFit;
+    /** @brief Completes a small S_best that one scene plane mostly holds off that plane (plane and
+        parallax, as DEGENSAC @cite Chum2005DEGENSAC does for a planar sample).
+
+        Every F that holds a plane with homography H is [e']_x H, and two correspondences off the
+        plane fix the epipole e'. A 2-SIFT local sample (half of S_best and one extra
+        correspondence) cannot: the extra's four points lie a few pixels apart and fix e' along one
+        line only, and a rank-2 least-squares fit of such a support can drop its members off the
+        plane. With this on, a 2-SIFT search tries, once per S_best of fewer than 16 members (assessed
+        degenerate, or smaller than maxInnerSample from the 50th sample on), the e' on which the
+        lines of most correspondences off the plane meet (pairs among the first 16 of S_best's members
+        off the plane and then C \ S_best by P_in), and exploits that model when it has more support
+        than S_best; the final refinement of such a support also tries the model of its own plane.
+        A change to Algorithm 1 and to the refinement. Chosen on training data: at N = 100, 10%
+        inliers and a dominant plane on scene seeds 300000-300999 (which no test uses) 980 of 1000
+        successes against 894 without, 961 against 951 without a plane; on the search's training
+        sets (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000) 18025 of
+        18240 against 17938 (the dominant-plane set at N = 100 1829 of 1920 against 1745), none
+        lower; on the prior's unrelated training pairs with unrelatedInlierRate 0, chance models
+        in 26 of 240 runs, as without it. false gives the paper's local exploration (with wholeSmallBestFit false). Default
+        true. */
+    CV_PROP_RW bool planeAndParallax;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
         beem::DETECTOR_SIFT, DETECTOR_ORB or DETECTOR_AKAZE), whose shipped priors are used where

@@ -1,19 +1,25 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 //
-// The seven-point algorithm on n >= 7 pairs (fundamentalPencil): the rank-2 members of the
-// two-dimensional least-squares null space, which the final refinement tries on small supports.
+// The solvers that the final refinement tries on small supports: the seven-point algorithm on
+// n >= 7 pairs (fundamentalPencil: the rank-2 members of the two-dimensional least-squares null
+// space), and plane and parallax (the homographies, and F = [e']_x H).
 #include "test_precomp.hpp"
 
-// The solver is internal to the library (its symbols are hidden): its source is compiled into the
-// test.
+// The solvers are internal to the library (their symbols are hidden): their sources are compiled
+// into the test.
 #include <Eigen/SVD>
 
 #include "../src/fundamental_pencil.cpp"
+#include "../src/fundamental_plane_parallax.cpp"
+#include "../src/homography_solvers.cpp"
 
 namespace opencv_test {
 namespace {
 
 using beem::detail::fundamentalPencil;
+using beem::detail::fundamentalPlaneParallax;
+using beem::detail::homography4pt;
+using beem::detail::homographyLeastSquares;
 using beem::detail::PointPair;
 
 // A random calibrated rig's F (x2^T F x1 = 0) and n projections of points in front of it, the
@@ -129,6 +135,83 @@ TEST(BEEM_Solvers, pencil_is_of_the_two_smallest_singular_vectors_on_noisy_near_
     }
     // The cubic has a real root whenever the pencil is found: every trial has a solution.
     EXPECT_EQ(trials, solved);
+}
+
+// Distance in view 2 between H x1 and x2 of pair p.
+double transferError(const Eigen::Matrix3d& H, const PointPair& p) {
+    const Eigen::Vector3d q = H * Eigen::Vector3d(p(0), p(1), 1);
+    return std::hypot(q(0) / q(2) - p(2), q(1) / q(2) - p(3));
+}
+
+TEST(BEEM_Solvers, homographies_map_the_plane_on_exact_points) {
+    RNG rng(43);
+    for (int trial = 0; trial < 30; trial++) {
+        std::vector<PointPair> pairs;
+        const int n = 4 + trial;
+        makeRig(rng, n, 0, 0.0, pairs);  // all on the plane
+        Eigen::Matrix3d H;
+        ASSERT_EQ(1, homographyLeastSquares(pairs.data(), n, H)) << "n " << n;
+        EXPECT_NEAR(1.0, H.norm(), 1e-12);
+        for (const PointPair& p : pairs) EXPECT_LT(transferError(H, p), 1e-6) << "n " << n;
+        // The four-point solver wants coordinates of order one: pixels / 640.
+        PointPair quad[4];
+        for (int k = 0; k < 4; k++) quad[k] = pairs[k] / 640.0;
+        Eigen::Matrix3d G;
+        ASSERT_EQ(1, homography4pt(quad, G));
+        for (const PointPair& p : pairs) EXPECT_LT(640.0 * transferError(G, p / 640.0), 1e-6) << "n " << n;
+    }
+}
+
+TEST(BEEM_Solvers, homographies_reject_what_does_not_fix_one) {
+    std::vector<PointPair> line(6);
+    for (int i = 0; i < 6; i++) line[i] << 100 + 10 * i, 50 + 5 * i, 80 + 12 * i, 40 + 3 * i;  // collinear
+    Eigen::Matrix3d H;
+    EXPECT_EQ(0, homographyLeastSquares(line.data(), 6, H));
+    EXPECT_EQ(0, homographyLeastSquares(line.data(), 3, H));  // fewer than four
+    PointPair quad[4];
+    for (int k = 0; k < 4; k++) quad[k] = line[k] / 640.0;
+    EXPECT_EQ(0, homography4pt(quad, H));
+}
+
+TEST(BEEM_Solvers, plane_and_parallax_gives_the_true_F_on_exact_points) {
+    RNG rng(44);
+    for (int trial = 0; trial < 30; trial++) {
+        std::vector<PointPair> pairs;
+        const int offPlane = 2 + trial % 4, n = offPlane + 6 + trial;
+        const Matx33d F = makeRig(rng, n, offPlane, 0.0, pairs);
+        Eigen::Matrix3d H, G;
+        ASSERT_EQ(1, homographyLeastSquares(pairs.data() + offPlane, n - offPlane, H));
+        ASSERT_EQ(1, fundamentalPlaneParallax(H, pairs.data(), offPlane, G)) << "trial " << trial;
+        EXPECT_LT(distanceUpToScale(G, F), 1e-6) << "trial " << trial;
+        EXPECT_LT(rankDeficiency(G), 1e-9) << "trial " << trial;
+        EXPECT_NEAR(1.0, G.norm(), 1e-12);
+    }
+}
+
+TEST(BEEM_Solvers, plane_and_parallax_holds_the_plane_whatever_the_pairs_off_it) {
+    // F = [e']_x H holds every pair that H maps, for any e': wrong pairs off the plane give a wrong
+    // F, but not one that loses the plane. One pair, or copies of it, do not fix e'.
+    RNG rng(45);
+    for (int trial = 0; trial < 30; trial++) {
+        std::vector<PointPair> pairs;
+        const int n = 20;
+        makeRig(rng, n, 0, 0.0, pairs);
+        Eigen::Matrix3d H, G;
+        ASSERT_EQ(1, homographyLeastSquares(pairs.data(), n, H));
+        std::vector<PointPair> wrong(3);
+        for (PointPair& p : wrong)
+            p << rng.uniform(0., 640.), rng.uniform(0., 480.), rng.uniform(0., 640.), rng.uniform(0., 480.);
+        ASSERT_EQ(1, fundamentalPlaneParallax(H, wrong.data(), 3, G));
+        EXPECT_LT(rankDeficiency(G), 1e-9);
+        for (const PointPair& p : pairs) {
+            double g;
+            const double r = beem::detail::epipolarResidual(G, p(0), p(1), p(2), p(3), g);
+            EXPECT_LT(std::abs(r) / std::sqrt(g), 1e-6) << "trial " << trial;
+        }
+        EXPECT_EQ(0, fundamentalPlaneParallax(H, wrong.data(), 1, G));
+        const PointPair copies[2] = {wrong[0], wrong[0]};
+        EXPECT_EQ(0, fundamentalPlaneParallax(H, copies, 2, G));
+    }
 }
 
 }  // namespace
