@@ -55,9 +55,14 @@ const int kWholeFitAfter = 50;
 // most of the supports that chance grew past 16. Pairs among the first 16, 24 and 32 candidates:
 // 980, 981 and 978 of the 1000 cell scenes, 961, 958 and 958 without a plane, 4510, 4510 and 4512
 // training scenes; 16 has a quarter of 32's pairs, which were 46% of a call's instructions on a
-// fast N = 100 search (scene seed 1, no plane).
+// fast N = 100 search (scene seed 1, no plane). The other candidates only count for the pairs'
+// epipoles, up to kParallaxCandidates of them: all of C at N = 100 (32 gave the same successes),
+// and a bounded cost on random matches at large N, where S_best stays small and the count over all
+// of C made a call at N = 100000 take 54 ms instead of 37 (with the bound, 0.4% more instructions
+// than without the completion at N = 10000).
 const int kParallaxSupport = 16;
 const int kParallaxPairs = 16;
+const int kParallaxCandidates = 64;
 
 // The smallest best support whose P_om is 1, that is of a model the search could return whatever
 // the number of samples; n + 1 when not even all of C would be. P_om does not decrease with the
@@ -317,8 +322,10 @@ Model BEEMSearch::run(BEEMReport& report) {
                 members.clear();
                 for (int i : best.support)
                     if (!onPlane(corr_[i], H, params_.threshold)) members.push_back(i);
-                for (int i : outsideByProbability_)
-                    if (!onPlane(corr_[i], H, params_.threshold)) members.push_back(i);
+                for (size_t j = 0;
+                     j < outsideByProbability_.size() && (int)members.size() < kParallaxCandidates; j++)
+                    if (!onPlane(corr_[outsideByProbability_[j]], H, params_.threshold))
+                        members.push_back(outsideByProbability_[j]);
                 if (parallaxModel(corr_, H, members, kParallaxPairs, params_.threshold, F[0]) &&
                     !screenedOut(F[0]) &&
                     scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {

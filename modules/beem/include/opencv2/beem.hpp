@@ -268,7 +268,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         plane. With this on, a 2-SIFT search tries, once per S_best of fewer than 16 members (assessed
         degenerate, or smaller than maxInnerSample from the 50th sample on), the e' on which the
         lines of most correspondences off the plane meet (pairs among the first 16 of S_best's members
-        off the plane and then C \ S_best by P_in), and exploits that model when it has more support
+        off the plane and then of C \ S_best by P_in), and exploits that model when it has more support
         than S_best; the final refinement of such a support also tries the model of its own plane.
         A change to Algorithm 1 and to the refinement. Chosen on training data: at N = 100, 10%
         inliers and a dominant plane on scene seeds 300000-300999 (which no test uses) 980 of 1000
@@ -276,8 +276,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         sets (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000) 18025 of
         18240 against 17938 (the dominant-plane set at N = 100 1829 of 1920 against 1745), none
         lower; on the prior's unrelated training pairs with unrelatedInlierRate 0, chance models
-        in 26 of 240 runs, as without it. false gives the paper's local exploration (with wholeSmallBestFit false). Default
-        true. */
+        in 26 of 240 runs, as without it. The epipoles tried are counted on at most 64 candidates,
+        which bounds the cost on random matches at large N. false gives the paper's local
+        exploration (with wholeSmallBestFit false). Default true. */
     CV_PROP_RW bool planeAndParallax;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
