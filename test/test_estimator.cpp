@@ -639,8 +639,9 @@ TEST(BEEM_Estimator, small_supports_grow_from_whole_fits) {
         BEEMParams params, halfOnly;  // halfOnly: the paper's local samples alone
         params.randomSeed = halfOnly.randomSeed = s - 1;
         halfOnly.wholeSmallBestFit = false;
-        halfOnly.planeAndParallax = false;  // which also completes small supports (four members on
-                                            // a homography are found on any scene)
+        // planeAndParallax also completes small supports (four members on a homography are found
+        // on any scene): off in both, so that the test tells what the whole fits do.
+        params.planeAndParallax = halfOnly.planeAndParallax = false;
         const int trueSupport =
             SiftSupport(c.keypoints1, c.keypoints2, params.threshold, params.pointOffset).count(Matx33d(c.F));
         if (trueSupport < std::max(8, certainSupport((int)c.ratios.size()))) continue;

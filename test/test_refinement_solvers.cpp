@@ -12,6 +12,7 @@
 #include "../src/fundamental_pencil.cpp"
 #include "../src/fundamental_plane_parallax.cpp"
 #include "../src/homography_solvers.cpp"
+#include "../src/plane_parallax.cpp"
 
 namespace opencv_test {
 namespace {
@@ -209,9 +210,95 @@ TEST(BEEM_Solvers, plane_and_parallax_holds_the_plane_whatever_the_pairs_off_it)
             EXPECT_LT(std::abs(r) / std::sqrt(g), 1e-6) << "trial " << trial;
         }
         EXPECT_EQ(0, fundamentalPlaneParallax(H, wrong.data(), 1, G));
-        const PointPair copies[2] = {wrong[0], wrong[0]};
-        EXPECT_EQ(0, fundamentalPlaneParallax(H, copies, 2, G));
     }
+}
+
+TEST(BEEM_Solvers, plane_and_parallax_rejects_lines_that_do_not_meet_in_one_point) {
+    // Two distinct pairs whose lines x2 x H x1 are one line (both on y = 100 with H = I): e' is
+    // anywhere on it.
+    const Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
+    PointPair pairs[2];
+    pairs[0] << 100, 100, 150, 100;
+    pairs[1] << 200, 100, 320, 100;
+    Eigen::Matrix3d G;
+    EXPECT_EQ(0, fundamentalPlaneParallax(H, pairs, 2, G));
+    pairs[1] << 200, 120, 320, 140;  // off that line: the lines meet
+    EXPECT_EQ(1, fundamentalPlaneParallax(H, pairs, 2, G));
+}
+
+// A correspondence whose four points are its centre (no size), as the scorer's point
+// correspondences are.
+beem::detail::SiftCorrespondence pointCorrespondence(const PointPair& p, double threshold) {
+    beem::detail::SiftCorrespondence c;
+    c.v1.x = p(0);
+    c.v1.y = p(1);
+    c.v2.x = p(2);
+    c.v2.y = p(3);
+    c.offThreshold2 = threshold * threshold;
+    return c;
+}
+
+TEST(BEEM_Solvers, support_plane_and_parallax_model_find_the_plane_and_the_true_F) {
+    // A support of 12 members on the plane and 5 off it, on exact points: supportPlane holds the 12.
+    // With the plane's homography and the members off it alone as candidates, the model is the
+    // true F. With 8 wrong matches
+    // among them it is the F of the pair whose epipole most candidates agree with: it holds the
+    // plane and at least as many candidates as the true F (these point correspondences have only
+    // their centres to test, so a wrong epipole can gather as many).
+    RNG rng(46);
+    const double threshold = 1.5, thr2 = threshold * threshold;
+    int solved = 0;
+    const int trials = 20;
+    for (int trial = 0; trial < trials; trial++) {
+        std::vector<PointPair> pairs;
+        const int offPlane = 5, n = offPlane + 12;
+        const Matx33d F = makeRig(rng, n, offPlane, 0.0, pairs);
+        Eigen::Matrix3d trueF;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) trueF(r, c) = F(r, c);
+        std::vector<beem::detail::SiftCorrespondence> corr;
+        for (const PointPair& p : pairs) corr.push_back(pointCorrespondence(p, threshold));
+        for (int k = 0; k < 8; k++) {
+            PointPair w;
+            w << rng.uniform(0., 640.), rng.uniform(0., 480.), rng.uniform(0., 640.), rng.uniform(0., 480.);
+            corr.push_back(pointCorrespondence(w, threshold));
+        }
+        std::vector<int> support(n);
+        for (int i = 0; i < n; i++) support[i] = i;
+        Eigen::Matrix3d H;
+        ASSERT_TRUE(beem::detail::supportPlane(corr, support, threshold, H)) << "trial " << trial;
+        for (int i = offPlane; i < n; i++) EXPECT_TRUE(beem::detail::onPlane(corr[i], H, threshold)) << i;
+        // supportPlane's H is refitted on every member within twice the threshold, those of small
+        // parallax too; the epipoles are tested on the plane's own homography.
+        ASSERT_EQ(1, homographyLeastSquares(pairs.data() + offPlane, n - offPlane, H));
+        // Points off the plane that H maps within twice the threshold stay among the plane's members.
+        std::vector<int> off, candidates;
+        for (int i = 0; i < (int)corr.size(); i++) {
+            if (beem::detail::onPlane(corr[i], H, threshold)) continue;
+            candidates.push_back(i);
+            if (i < offPlane) off.push_back(i);
+        }
+        if (off.size() < 2) continue;
+        solved++;
+        const auto held = [&](const Eigen::Matrix3d& f, int i) {
+            const beem::detail::SiftCorrespondence& c = corr[i];
+            return beem::detail::withinSampson(f, c.x1(0), c.y1(0), c.x2(0), c.y2(0), thr2);
+        };
+        Eigen::Matrix3d G;
+        ASSERT_TRUE(beem::detail::parallaxModel(corr, H, off, (int)off.size(), threshold, G));
+        EXPECT_LT(distanceUpToScale(G, F), 1e-6) << "trial " << trial;
+        ASSERT_TRUE(beem::detail::parallaxModel(corr, H, candidates, (int)candidates.size(), threshold, G));
+        EXPECT_LT(rankDeficiency(G), 1e-9);
+        int heldByG = 0, heldByTrue = 0;
+        for (int i : candidates) {
+            heldByG += held(G, i);
+            heldByTrue += held(trueF, i);
+        }
+        EXPECT_GE(heldByG, heldByTrue) << "trial " << trial;
+        for (int i = offPlane; i < n; i++)
+            EXPECT_TRUE(held(G, i)) << "trial " << trial << ", plane member " << i;
+    }
+    EXPECT_GE(solved, trials / 2) << "too few rigs with two points off the plane for the test to tell";
 }
 
 }  // namespace

@@ -52,14 +52,16 @@ const int kWholeFitAfter = 50;
 // (beem_search_training --scale=12, search seed 0) gave 4512 of 4560, below 64 4525, but at twice the
 // time on the sets at N = 100 and N = 300 with a plane (0.22 -> 0.45 ms, 0.41 -> 0.81), and twice the
 // instructions on the benchmark's cell at N = 100, 20% inliers and a plane: the completion ran on
-// most of the supports that chance grew past 16. Pairs among the first 16, 24 and 32 candidates:
+// most of the supports that chance grew past 16 (these counts were taken before the candidates
+// were read from the C \ S_best of an S_best updated in the same sample: with that, 983 and 962
+// of the cell scenes below, 18026 training scenes). Pairs among the first 16, 24 and 32 candidates:
 // 980, 981 and 978 of the 1000 cell scenes, 961, 958 and 958 without a plane, 4510, 4510 and 4512
 // training scenes; 16 has a quarter of 32's pairs, which were 46% of a call's instructions on a
 // fast N = 100 search (scene seed 1, no plane). The other candidates only count for the pairs'
-// epipoles, up to kParallaxCandidates of them: all of C at N = 100 (32 gave the same successes),
-// and a bounded cost on random matches at large N, where S_best stays small and the count over all
-// of C made a call at N = 100000 take 54 ms instead of 37 (with the bound, 0.4% more instructions
-// than without the completion at N = 10000).
+// epipoles, up to kParallaxCandidates of them: at N = 100 (|C| of 40-60) all of C \ S_best, and 32
+// gave the same successes; at large N a bounded cost on random matches, where S_best stays small and the
+// count over all of C made a call at N = 100000 take 54 ms instead of 37 (with the bound, 0.4% more
+// instructions than without the completion at N = 10000).
 const int kParallaxSupport = 16;
 const int kParallaxPairs = 16;
 const int kParallaxCandidates = 64;
@@ -305,18 +307,20 @@ Model BEEMSearch::run(BEEMReport& report) {
             updated |= exploit(nullptr);
         }
 
-        // A small S_best that one plane mostly holds is also completed off the plane, once per
-        // S_best: F = [e']_x H for the plane's homography H and the epipole e' where the lines of
-        // two correspondences off the plane meet, the pair chosen among S_best's members off the
-        // plane and C \ S_best in decreasing P_in (plane_parallax.hpp; BEEMParams::planeAndParallax).
-        // Screened and exploited as the whole fit is. Once S_best has been assessed degenerate, or
-        // when it is smaller than N_F from sample kWholeFitAfter on (where P_q may never reach 1
-        // and the assessment never come).
+        // A small S_best on which a homography holds four members or more is also completed off
+        // that plane, once per S_best: F = [e']_x H for the plane's homography H and the epipole e'
+        // where the lines of two correspondences off the plane meet, the pair chosen among S_best's
+        // members off the plane and C \ S_best in decreasing P_in (plane_parallax.hpp;
+        // BEEMParams::planeAndParallax). Screened and exploited as the whole fit is. Once S_best has
+        // been assessed degenerate, or when it is smaller than N_F from sample kWholeFitAfter on
+        // (where P_q may never reach 1 and the assessment never come).
         const bool smallAfterWholeFits =
             (int)best.support.size() < params_.maxInnerSample && report.iterations >= kWholeFitAfter;
         if (local && parallax && parallaxVersion != bestVersion &&
             (assessedDegenerate || smallAfterWholeFits) && (int)best.support.size() < kParallaxSupport) {
             parallaxVersion = bestVersion;
+            // C \ S_best of the current S_best, which this sample's exploitation may have updated.
+            prepareLocal(best);
             Eigen::Matrix3d H;
             if (supportPlane(corr_, best.support, params_.threshold, H)) {
                 members.clear();

@@ -171,11 +171,11 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
             Eigen::Matrix3d pencil[3];
             const int count = fundamentalPencil(pts.data(), (int)pts.size(), pencil);
             for (int k = 0; k < count; k++) keepIfCheaper(pencil[k]);
-            // A small support that one plane mostly holds: the rank-2 fits above can drop its
-            // members off the plane, which F = [e']_x H keeps (plane_parallax.hpp). Only when the
-            // best start so far has lost a member. At N = 100 and 10% inliers with a plane (scene
-            // seeds 300000-300999) 894 -> 927 successes of 1000 (before the search's own
-            // completion), without one 951 -> 956; training sets 17938 -> 17941 of 18240.
+            // A small support on which a homography holds four members or more (a plane): the
+            // rank-2 fits above can drop its members off the plane, which F = [e']_x H keeps
+            // (plane_parallax.hpp). Only when the best start so far has lost a member. At N = 100 and 10%
+            // inliers with a plane (scene seeds 300000-300999) 894 -> 927 successes of 1000 (before the
+            // search's own completion), without one 951 -> 956; training sets 17938 -> 17941 of 18240.
             size_t held = 0;
             for (int i : support) held += std::binary_search(inliers.begin(), inliers.end(), i);
             Eigen::Matrix3d H, parallax;

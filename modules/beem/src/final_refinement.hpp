@@ -21,10 +21,10 @@ namespace detail {
     rounds of Sampson-weighted least squares (IRLS) on the centres within @p threshold, in the
     normalization of the centres of @p support, the inlier set being re-evaluated after each round;
     they stop when a round does not lower the cost, or lowers it by less than a relative 1e-4.
-    A support of fewer than 16 members also tries the rank-2 members of its four points' pencil
-    (fundamentalPencil) and, with @p planeParallax, the plane-and-parallax model of its plane
-    (plane_parallax.hpp). Returns false when no rank-2 model could be fitted. @p inliers: indices
-    into @p corr. */
+    With @p siftPoints, a support of fewer than 16 members also tries the rank-2 members of its
+    four points' pencil (fundamentalPencil) and, with @p planeParallax, the plane-and-parallax
+    model of its plane (plane_parallax.hpp). Returns false when no rank-2 model could be fitted. @p inliers:
+   indices into @p corr. */
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
                       Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints = true,

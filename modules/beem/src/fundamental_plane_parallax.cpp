@@ -1,6 +1,5 @@
 // This file is part of the beem module. See README.md at the top of the repository.
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 #include "fundamental_solvers.hpp"
 #include "point_normalization.hpp"
@@ -15,7 +14,8 @@ int fundamentalPlaneParallax(const Eigen::Matrix3d& H, const PointPair* off, int
     // Each pair off the plane puts the epipole e' on the line through x2 and H x1 (x2, H x1 and e'
     // are the images of three collinear points: the scene point, its projection through the first
     // centre onto the plane, and the first centre). In view 2's normalized frame, e' minimises
-    // the sum of its squared distances to those lines at |e'| = 1.
+    // sum (l . e')^2 / (l_1^2 + l_2^2) at |e'| = 1: the squared distances of e' to the lines l,
+    // in an algebraic form that also holds an epipole at infinity.
     Normalization t1, t2;
     if (!computeNormalizations(off, nullptr, n, t1, t2)) return 0;
     const Eigen::Matrix3d T2 = t2.matrix();
@@ -34,11 +34,8 @@ int fundamentalPlaneParallax(const Eigen::Matrix3d& H, const PointPair* off, int
     // Concurrent lines fix e'; lines that are one line (one pair, or pairs on a line with e') do not.
     const double scale = A.trace();
     if (!(scale > 0 && std::isfinite(scale)) || !(eig.eigenvalues()(1) > 1e-12 * scale)) return 0;
-    const Eigen::Vector3d e = eig.eigenvectors().col(0);
-    Eigen::Matrix3d ex;
-    ex << 0, -e(2), e(1), e(2), 0, -e(0), -e(1), e(0), 0;
     // F = [e']_x H in pixels: x2^T T2^T [e~]_x T2 H x1, with e~ the epipole in the normalized frame.
-    F = T2.transpose() * ex * G;
+    F = T2.transpose() * crossMatrix(eig.eigenvectors().col(0)) * G;
     const double norm = F.norm();
     if (!(norm > 0) || !F.allFinite()) return 0;
     F /= norm;

@@ -32,9 +32,17 @@ int homography4pt(const PointPair pairs[4], Eigen::Matrix3d& H);
     the number of solutions (1, or 0 when the pairs do not determine one). */
 int homographyLeastSquares(const PointPair* pairs, int n, Eigen::Matrix3d& H);
 
+/** The cross-product matrix [e]_x: [e]_x v = e x v. */
+inline Eigen::Matrix3d crossMatrix(const Eigen::Vector3d& e) {
+    Eigen::Matrix3d m;
+    m << 0, -e(2), e(1), e(2), 0, -e(0), -e(1), e(0), 0;
+    return m;
+}
+
 /** Plane and parallax (Hartley and Zisserman, section 13.3): F = [e']_x H for a scene plane's
-    homography H and n >= 2 pairs off that plane, e' the least-squares meeting point of their lines
-    x2 x (H x1). F is of rank 2 and holds every pair that H maps exactly. Returns the number of
+    homography H and n >= 2 pairs off that plane (of at least two scene points: the four points of
+    one SIFT correspondence fix e' along one line only), e' the least-squares meeting point of their
+    lines x2 x (H x1). F is of rank 2 and holds every pair that H maps exactly. Returns the number of
     solutions (1, or 0 when the lines do not fix e'), in pixel coordinates at unit norm. */
 int fundamentalPlaneParallax(const Eigen::Matrix3d& H, const PointPair* off, int n, Eigen::Matrix3d& F);
 

@@ -30,6 +30,10 @@ int homography4pt(const PointPair pairs[4], Eigen::Matrix3d& H) {
     return H.allFinite() ? 1 : 0;
 }
 
+// The plane test of SupportDegeneracy has its own least-squares fit, on centres it has already
+// normalized, with the inverse iteration of the eight-point fits (its results are kept as they were
+// measured); this one normalizes the pairs itself and uses the eigensolver, on the few supports of
+// plane_parallax.cpp.
 int homographyLeastSquares(const PointPair* pairs, int n, Eigen::Matrix3d& H) {
     if (n < 4) return 0;
     Normalization t1, t2;

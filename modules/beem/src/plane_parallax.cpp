@@ -7,7 +7,7 @@
 #include "fundamental_solvers.hpp"
 #include "point_normalization.hpp"
 #include "precomp.hpp"
-#include "weighted_sampler.hpp"
+#include "random_subsets.hpp"
 
 namespace cv {
 namespace beem {
@@ -24,12 +24,6 @@ bool consistent(const SiftCorrespondence& c, const Eigen::Matrix3d& F, double th
     for (int k = 1; k < 4; k++)
         if (!withinSampson(F, c.x1(k), c.y1(k), c.x2(k), c.y2(k), c.offThreshold2)) return false;
     return true;
-}
-
-Eigen::Matrix3d cross(const Eigen::Vector3d& e) {
-    Eigen::Matrix3d m;
-    m << 0, -e(2), e(1), e(2), 0, -e(0), -e(1), e(0), 0;
-    return m;
 }
 }  // namespace
 
@@ -105,7 +99,7 @@ bool parallaxModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
             const Eigen::Vector3d e = line[a].cross(line[b]);
             const double norm = e.norm();
             if (!(norm > 0) || !std::isfinite(norm)) continue;
-            G = cross(e / norm) * H;
+            G = crossMatrix(e / norm) * H;
             int count = 0;
             for (int i : candidates) count += consistent(corr[i], G, thr2);
             if (count > best) {

@@ -11,9 +11,9 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-/** Plane and parallax for a small support that one scene plane mostly holds (a change to Algorithm
-    1 and to the final refinement; not in the paper). Its F is then not pinned down by its members,
-    and neither a rank-2 least-squares fit nor a local sample of half of it with one extra
+/** Plane and parallax for a small support that one scene plane holds but for a few members (a change
+    to Algorithm 1 and to the final refinement; not in the paper). Its F is then not pinned down by its
+   members, and neither a rank-2 least-squares fit nor a local sample of half of it with one extra
     correspondence finds the inliers off the plane: the extra's four points lie within a few pixels
     of each other, and fix the epipole only along one line. With the plane's homography H, every F
     that holds the plane is [e']_x H, and two correspondences off the plane fix e' (DEGENSAC's
@@ -22,7 +22,10 @@ namespace detail {
 /** The homography that holds the most members of @p support (all four points within twice the
     scorer's tolerances), from the centres of four of them (samples enough to find a plane that
     holds half of them but for a 1/1000 chance), refitted on all four points of the members it
-    holds. False when none holds four members. Deterministic. */
+    holds. False when none holds four members; a plane of fewer than half of them is returned too
+    (on scenes without a dominant plane, four members on one homography still give epipoles to try:
+    at N = 100 and 10% inliers without a plane, 962 successes of 1000 against 958 when half were
+    asked for, 983 against 983 with a plane). Deterministic. */
 bool supportPlane(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
                   double threshold, Eigen::Matrix3d& H);
 

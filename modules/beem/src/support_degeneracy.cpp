@@ -5,7 +5,7 @@
 
 #include "normal_matrix.hpp"
 #include "precomp.hpp"
-#include "weighted_sampler.hpp"
+#include "random_subsets.hpp"
 
 namespace cv {
 namespace beem {

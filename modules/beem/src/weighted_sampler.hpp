@@ -9,18 +9,6 @@ namespace cv {
 namespace beem {
 namespace detail {
 
-/** Four distinct indices in [0, m) (m >= 4), uniformly: the samples of the homography tests. */
-inline void drawFourDistinct(RNG& rng, int m, int idx[4]) {
-    for (int k = 0; k < 4; k++) {
-        bool repeated;
-        do {
-            idx[k] = rng.uniform(0, m);
-            repeated = false;
-            for (int l = 0; l < k; l++) repeated = repeated || idx[l] == idx[k];
-        } while (repeated);
-    }
-}
-
 /** Draws members of a set with probability proportional to their weights (P_in), without
     replacement within one sample: successive weighted draws, a repeated item drawn again. A draw
     costs one 32-bit random number, integer arithmetic and no unpredictable branch (Walker's alias

@@ -256,10 +256,11 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         half the samples (no degeneracy 147 -> 69, a dominant plane 174 -> 108). With
         unrelatedInlierRate at 0, both rules also grow chance models on unrelated pairs with
         repeated texture (see there): turn this off too when searching every input. false gives
-        the paper's local exploration. Default true. */
+        the paper's local exploration (with planeAndParallax false too). Default true. */
     CV_PROP_RW bool wholeSmallBestFit;
-    /** @brief Completes a small S_best that one scene plane mostly holds off that plane (plane and
-        parallax, as DEGENSAC @cite Chum2005DEGENSAC does for a planar sample).
+    /** @brief Completes a small S_best off the plane of its members (plane and parallax, as
+        DEGENSAC @cite Chum2005DEGENSAC does for a planar sample): the homography that holds most
+        of them, four or more.
 
         Every F that holds a plane with homography H is [e']_x H, and two correspondences off the
         plane fix the epipole e'. A 2-SIFT local sample (half of S_best and one extra
@@ -271,14 +272,14 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         off the plane and then of C \ S_best by P_in), and exploits that model when it has more support
         than S_best; the final refinement of such a support also tries the model of its own plane.
         A change to Algorithm 1 and to the refinement. Chosen on training data: at N = 100, 10%
-        inliers and a dominant plane on scene seeds 300000-300999 (which no test uses) 980 of 1000
-        successes against 894 without, 961 against 951 without a plane; on the search's training
-        sets (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000) 18025 of
-        18240 against 17938 (the dominant-plane set at N = 100 1829 of 1920 against 1745), none
+        inliers and a dominant plane on scene seeds 300000-300999 (which no test uses) 983 of 1000
+        successes against 894 without, 962 against 951 without a plane; on the search's training
+        sets (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000) 18026 of
+        18240 against 17938 (the dominant-plane set at N = 100 1830 of 1920 against 1745), none
         lower; on the prior's unrelated training pairs with unrelatedInlierRate 0, chance models
-        in 26 of 240 runs, as without it. The epipoles tried are counted on at most 64 candidates,
-        which bounds the cost on random matches at large N. false gives the paper's local
-        exploration (with wholeSmallBestFit false). Default true. */
+        in 26 of 240 runs, as without it (and as with wholeSmallBestFit false). The epipoles tried are counted
+       on at most 64 candidates, which bounds the cost on random matches at large N. false gives the paper's
+       local exploration (with wholeSmallBestFit false). Default true. */
     CV_PROP_RW bool planeAndParallax;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
