@@ -266,8 +266,14 @@ TEST(BEEM_Solvers, support_plane_and_parallax_model_find_the_plane_and_the_true_
         std::vector<int> support(n);
         for (int i = 0; i < n; i++) support[i] = i;
         Eigen::Matrix3d H;
-        ASSERT_TRUE(beem::detail::supportPlane(corr, support, threshold, H)) << "trial " << trial;
+        std::vector<int> offSupport;
+        ASSERT_TRUE(beem::detail::supportPlane(corr, support, threshold, H, offSupport)) << "trial " << trial;
         for (int i = offPlane; i < n; i++) EXPECT_TRUE(beem::detail::onPlane(corr[i], H, threshold)) << i;
+        // The members off the plane are the support's that H does not hold, the plane's none of them.
+        for (int i : offSupport) {
+            EXPECT_LT(i, offPlane) << "trial " << trial;
+            EXPECT_FALSE(beem::detail::onPlane(corr[i], H, threshold)) << i;
+        }
         // supportPlane's H is refitted on every member within twice the threshold, those of small
         // parallax too; the epipoles are tested on the plane's own homography.
         ASSERT_EQ(1, homographyLeastSquares(pairs.data() + offPlane, n - offPlane, H));

@@ -298,9 +298,14 @@ Model BEEMSearch::run(BEEMReport& report) {
         // before sample kWholeFitAfter. Screened by the sequential test as the state's own
         // hypotheses are.
         const bool assessedDegenerate = assessedVersion == bestVersion && shape.degenerate;
-        if (local && wholeSmallBest && extra >= 0 && (int)best.support.size() < params_.maxInnerSample &&
-            !inBest_[extra] && !assessedDegenerate && report.iterations >= kWholeFitAfter &&
-            modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 && !screenedOut(F[0]) &&
+        // S_best (as it stands: an exploitation may just have updated it) is smaller than N_F from
+        // sample kWholeFitAfter on.
+        const auto smallAfterWholeFits = [&] {
+            return (int)best.support.size() < params_.maxInnerSample && report.iterations >= kWholeFitAfter;
+        };
+        if (local && wholeSmallBest && extra >= 0 && smallAfterWholeFits() && !inBest_[extra] &&
+            !assessedDegenerate && modelFromWholeSet(corr_, best.support, extra, buffer, F[0]) > 0 &&
+            !screenedOut(F[0]) &&
             scorer_.score(F[0], &members, (int)best.support.size()) > (int)best.support.size()) {
             candidate.F = F[0];
             candidate.support.swap(members);
@@ -314,18 +319,13 @@ Model BEEMSearch::run(BEEMReport& report) {
         // BEEMParams::planeAndParallax). Screened and exploited as the whole fit is. Once S_best has
         // been assessed degenerate, or when it is smaller than N_F from sample kWholeFitAfter on
         // (where P_q may never reach 1 and the assessment never come).
-        const bool smallAfterWholeFits =
-            (int)best.support.size() < params_.maxInnerSample && report.iterations >= kWholeFitAfter;
         if (local && parallax && parallaxVersion != bestVersion &&
-            (assessedDegenerate || smallAfterWholeFits) && (int)best.support.size() < kParallaxSupport) {
+            (assessedDegenerate || smallAfterWholeFits()) && (int)best.support.size() < kParallaxSupport) {
             parallaxVersion = bestVersion;
             // C \ S_best of the current S_best, which this sample's exploitation may have updated.
             prepareLocal(best);
             Eigen::Matrix3d H;
-            if (supportPlane(corr_, best.support, params_.threshold, H)) {
-                members.clear();
-                for (int i : best.support)
-                    if (!onPlane(corr_[i], H, params_.threshold)) members.push_back(i);
+            if (supportPlane(corr_, best.support, params_.threshold, H, members)) {
                 for (size_t j = 0;
                      j < outsideByProbability_.size() && (int)members.size() < kParallaxCandidates; j++)
                     if (!onPlane(corr_[outsideByProbability_[j]], H, params_.threshold))

@@ -179,13 +179,10 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
             size_t held = 0;
             for (int i : support) held += std::binary_search(inliers.begin(), inliers.end(), i);
             Eigen::Matrix3d H, parallax;
-            if (planeParallax && held < support.size() && supportPlane(corr, support, threshold, H)) {
-                std::vector<int> off;
-                for (int i : support)
-                    if (!onPlane(corr[i], H, threshold)) off.push_back(i);
-                if (parallaxModel(corr, H, off, (int)off.size(), threshold, parallax))
-                    keepIfCheaper(parallax);
-            }
+            std::vector<int> off;
+            if (planeParallax && held < support.size() && supportPlane(corr, support, threshold, H, off) &&
+                parallaxModel(corr, H, off, (int)off.size(), threshold, parallax))
+                keepIfCheaper(parallax);
         }
     }
     // No fit to start from: the search's model is the start.

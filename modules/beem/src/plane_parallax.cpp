@@ -8,6 +8,7 @@
 #include "point_normalization.hpp"
 #include "precomp.hpp"
 #include "random_subsets.hpp"
+#include "support_scorer.hpp"
 
 namespace cv {
 namespace beem {
@@ -18,12 +19,10 @@ void appendPoints(const SiftCorrespondence& c, std::vector<PointPair>& pts) {
     for (int k = 0; k < 4; k++) pts.emplace_back(c.x1(k), c.y1(k), c.x2(k), c.y2(k));
 }
 
-// All four points of c within the scorer's tolerances of F.
-bool consistent(const SiftCorrespondence& c, const Eigen::Matrix3d& F, double thr2) {
-    if (!withinSampson(F, c.x1(0), c.y1(0), c.x2(0), c.y2(0), thr2)) return false;
-    for (int k = 1; k < 4; k++)
-        if (!withinSampson(F, c.x1(k), c.y1(k), c.x2(k), c.y2(k), c.offThreshold2)) return false;
-    return true;
+// All four points of c within the scorer's tolerances of F (f: its coefficients row by row): the
+// scorer's verdict in doubles.
+bool consistent(const double* f, const SiftCorrespondence& c, double thr2) {
+    return siftCentreConsistent(f, c, thr2) && siftExtraPointsConsistent(f, c);
 }
 }  // namespace
 
@@ -39,7 +38,7 @@ bool onPlane(const SiftCorrespondence& c, const Eigen::Matrix3d& H, double thres
 }
 
 bool supportPlane(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
-                  double threshold, Eigen::Matrix3d& H) {
+                  double threshold, Eigen::Matrix3d& H, std::vector<int>& off) {
     const int m = (int)support.size();
     if (m < 4) return false;
     std::vector<PointPair> pts;
@@ -79,6 +78,9 @@ bool supportPlane(const std::vector<SiftCorrespondence>& corr, const std::vector
     for (int i : support)
         if (onPlane(corr[i], H, threshold)) appendPoints(corr[i], pts);
     if (homographyLeastSquares(pts.data(), (int)pts.size(), G) == 1 && held(G) >= best) H = G;
+    off.clear();
+    for (int i : support)
+        if (!onPlane(corr[i], H, threshold)) off.push_back(i);
     return true;
 }
 
@@ -92,6 +94,14 @@ bool parallaxModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
         const SiftCorrespondence& c = corr[candidates[j]];
         line[j] = Eigen::Vector3d(c.x2(0), c.y2(0), 1).cross(H * Eigen::Vector3d(c.x1(0), c.y1(0), 1));
     }
+    // The candidates that a model holds.
+    const auto held = [&](const Eigen::Matrix3d& model) {
+        double f[9];
+        rowMajorCoefficients(model, f);
+        int count = 0;
+        for (int i : candidates) count += consistent(f, corr[i], thr2);
+        return count;
+    };
     int best = 0;
     Eigen::Matrix3d G;
     for (int a = 0; a < pairs; a++)
@@ -100,8 +110,7 @@ bool parallaxModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
             const double norm = e.norm();
             if (!(norm > 0) || !std::isfinite(norm)) continue;
             G = crossMatrix(e / norm) * H;
-            int count = 0;
-            for (int i : candidates) count += consistent(corr[i], G, thr2);
+            const int count = held(G);
             if (count > best) {
                 best = count;
                 F = G;
@@ -110,13 +119,11 @@ bool parallaxModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Mat
     if (best < 2) return false;
     // The least-squares epipole of all the candidates that F holds, where it holds as many.
     std::vector<PointPair> pts;
+    double f[9];
+    rowMajorCoefficients(F, f);
     for (int i : candidates)
-        if (consistent(corr[i], F, thr2)) appendPoints(corr[i], pts);
-    if (fundamentalPlaneParallax(H, pts.data(), (int)pts.size(), G) == 1) {
-        int count = 0;
-        for (int i : candidates) count += consistent(corr[i], G, thr2);
-        if (count >= best) F = G;
-    }
+        if (consistent(f, corr[i], thr2)) appendPoints(corr[i], pts);
+    if (fundamentalPlaneParallax(H, pts.data(), (int)pts.size(), G) == 1 && held(G) >= best) F = G;
     F /= F.norm();
     return true;
 }

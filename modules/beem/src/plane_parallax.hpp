@@ -22,12 +22,13 @@ namespace detail {
 /** The homography that holds the most members of @p support (all four points within twice the
     scorer's tolerances), from the centres of four of them (samples enough to find a plane that
     holds half of them but for a 1/1000 chance), refitted on all four points of the members it
-    holds. False when none holds four members; a plane of fewer than half of them is returned too
+    holds, and in @p off the members it does not hold. False when none holds four members; a plane
+    of fewer than half of them is returned too
     (on scenes without a dominant plane, four members on one homography still give epipoles to try:
     at N = 100 and 10% inliers without a plane, 962 successes of 1000 against 958 when half were
     asked for, 983 against 983 with a plane). Deterministic. */
 bool supportPlane(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support,
-                  double threshold, Eigen::Matrix3d& H);
+                  double threshold, Eigen::Matrix3d& H, std::vector<int>& off);
 
 /** Whether H maps correspondence @p c's four points within twice the scorer's tolerances. */
 bool onPlane(const SiftCorrespondence& c, const Eigen::Matrix3d& H, double threshold);

@@ -196,16 +196,11 @@ FloatModel SupportScorer::floatModel(const Eigen::Matrix3d& F) const {
 }
 
 bool SupportScorer::centreConsistent(const double* f, int i) const {
-    const SiftCorrespondence& c = corr_[i];
-    return sampsonMargin(f, c.x1(0), c.y1(0), c.x2(0), c.y2(0), thr2_) >= 0;
+    return siftCentreConsistent(f, corr_[i], thr2_);
 }
 
 bool SupportScorer::extraPointsConsistent(const double* f, int i) const {
-    const SiftCorrespondence& c = corr_[i];
-    bool all = true;  // all three tested, without a branch per point
-    for (int k = 1; k < 4; k++)
-        all &= sampsonMargin(f, c.x1(k), c.y1(k), c.x2(k), c.y2(k), c.offThreshold2) >= 0;
-    return all;
+    return siftExtraPointsConsistent(f, corr_[i]);
 }
 
 int SupportScorer::verdicts(const double* f, const FloatModel& model, int start, int count, bool dense,

@@ -12,6 +12,19 @@ namespace cv {
 namespace beem {
 namespace detail {
 
+/** The double-precision verdicts of the scorer on correspondence @p c, F given by its coefficients
+    row by row (rowMajorCoefficients): its centre within the threshold (@p thr2, squared), and its
+    three other points within theirs (SiftCorrespondence::offThreshold2). */
+inline bool siftCentreConsistent(const double* f, const SiftCorrespondence& c, double thr2) {
+    return sampsonMargin(f, c.x1(0), c.y1(0), c.x2(0), c.y2(0), thr2) >= 0;
+}
+inline bool siftExtraPointsConsistent(const double* f, const SiftCorrespondence& c) {
+    bool all = true;  // all three tested, without a branch per point
+    for (int k = 1; k < 4; k++)
+        all &= sampsonMargin(f, c.x1(k), c.y1(k), c.x2(k), c.y2(k), c.offThreshold2) >= 0;
+    return all;
+}
+
 /** Counts the SIFT correspondences consistent with a model: the centre point within the threshold,
     then the three other points within threshold * sqrt(s s'). The points are kept in contiguous
     arrays (one per point and coordinate) and tested a block at a time: first every centre, in a
