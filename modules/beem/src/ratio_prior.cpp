@@ -190,12 +190,22 @@ inline double tableDensity(const float* table, double r) {
     return std::max(kDensityFloor, (1 - t) * table[i] + t * table[i + 1]);
 }
 
-// P_in(r) by Bayes' rule from the two density tables, the inlier one stretched by @p scale, each
-// density conditioned by its mass below the ratio threshold.
-inline double posterior(const float* inlierTable, const float* outlierTable, double r, double alpha,
-                        double scale, double inlierMass, double outlierMass) {
-    const double fin = tableDensity(inlierTable, r / scale) / scale / inlierMass * alpha;
-    const double fout = tableDensity(outlierTable, r) / outlierMass * (1 - alpha);
+// P_in(r) by Bayes' rule from the two density tables, the inlier one stretched by a scale s, each
+// density conditioned by its mass below the ratio threshold. The factors that do not depend on r
+// are computed once (PosteriorFactors): one division a ratio instead of five (at |C| = 8261 all
+// P_in in 0.033 ms instead of 0.048, the same values to rounding and the same search results).
+struct PosteriorFactors {
+    double invScale;  // 1 / s
+    double inlier;    // alpha / (s * inlierMass)
+    double outlier;   // (1 - alpha) / outlierMass
+    PosteriorFactors(double alpha, double scale, double inlierMass, double outlierMass)
+        : invScale(1 / scale), inlier(alpha / (scale * inlierMass)), outlier((1 - alpha) / outlierMass) {}
+};
+
+inline double posterior(const float* inlierTable, const float* outlierTable, double r,
+                        const PosteriorFactors& k) {
+    const double fin = tableDensity(inlierTable, r * k.invScale) * k.inlier;
+    const double fout = tableDensity(outlierTable, r) * k.outlier;
     return fin / (fin + fout);
 }
 }  // namespace
@@ -218,7 +228,8 @@ double RatioPrior::outlierCdf(double r) const { return empiricalCdf(outliers_, o
 
 double RatioPrior::inlierProbability(double r, double alpha, double scale, double inlierMass,
                                      double outlierMass) const {
-    return posterior(inlierTable_.data(), outlierTable_.data(), r, alpha, scale, inlierMass, outlierMass);
+    return posterior(inlierTable_.data(), outlierTable_.data(), r,
+                     PosteriorFactors(alpha, scale, inlierMass, outlierMass));
 }
 
 double RatioPrior::inlierProbability(double r, double alpha, double scale, double ratioThreshold) const {
@@ -234,9 +245,9 @@ std::vector<double> RatioPrior::inlierProbabilities(const std::vector<float>& ra
     const double outlierMass = std::max(1e-12, outlierCdf(ratioThreshold));
     std::vector<double> p(ratios.size());
     // inlierProbability's posterior, inline here (through the member, each ratio cost a call).
+    const PosteriorFactors factors(alpha, scale, inlierMass, outlierMass);
     for (size_t i = 0; i < ratios.size(); i++)
-        p[i] = posterior(inlierTable_.data(), outlierTable_.data(), ratios[i], alpha, scale, inlierMass,
-                         outlierMass);
+        p[i] = posterior(inlierTable_.data(), outlierTable_.data(), ratios[i], factors);
     return p;
 }
 
@@ -318,18 +329,25 @@ InlierRateFit RatioPrior::fitInlierRate(const std::vector<float>& ratios, double
 InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold,
                                           int cdfPoints, bool adaptScale) const {
     CV_Assert(cdfPoints >= 1 && ratioThreshold > 0 && ratioThreshold <= 1);
-    std::vector<float> used = ratiosUsed(ratios, ratioThreshold);
     InlierRateFit best;
-    if (used.empty()) return best;
     // The ratios binned at 1/125 of the threshold (0.0064 at 0.8, near the smallest KDE bandwidth,
     // 0.005): the likelihood costs the same for any number of correspondences. On the training warps
     // (beem_learn_prior --evaluate) 125 bins gave the errors of 250 to 0.001 (sharp 0.036 against
     // 0.035, degraded 0.059 / 0.060, tilted 0.227 / 0.228, tilted and degraded 0.110 / 0.109, real
     // pairs 0.059 / 0.060; unrelated pairs' mean alpha-hat 0.017 / 0.015) with about 2/3 of the fit's
     // instructions (N = 300 and |C| = 3170).
+    // Read where they are, without a copy of the used ones, and binned by a multiplication (with
+    // the copy and a division a ratio, the fit took 0.062 ms at |C| = 8261 instead of 0.047).
     const int bins = 125;
     std::vector<double> count(bins, 0.0);
-    for (float r : used) count[std::min(bins - 1, (int)(r / ratioThreshold * bins))] += 1;
+    const double toBin = bins / ratioThreshold;
+    size_t used = 0;
+    for (float r : ratios)
+        if (r <= ratioThreshold) {
+            count[std::min(bins - 1, (int)(r * toBin))] += 1;
+            used++;
+        }
+    if (used == 0) return best;
     std::vector<double> center, weight;
     for (int b = 0; b < bins; b++)
         if (count[b] > 0) {
@@ -452,8 +470,10 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     std::vector<float> rhoAt(cdfPoints);
     for (int j = 0; j < cdfPoints; j++) rhoAt[j] = (float)((j + 1) * ratioThreshold / (cdfPoints + 1));
     std::vector<int> firstAbove(cdfPoints + 1, 0);
-    for (float r : used) {
-        int j = std::min(cdfPoints - 1, std::max(0, (int)(r * (cdfPoints + 1) / ratioThreshold) - 1));
+    const double toPoint = (cdfPoints + 1) / ratioThreshold;
+    for (float r : ratios) {
+        if (!(r <= ratioThreshold)) continue;
+        int j = std::min(cdfPoints - 1, std::max(0, (int)(r * toPoint) - 1));
         while (j > 0 && r <= rhoAt[j - 1]) j--;
         while (j < cdfPoints && r > rhoAt[j]) j++;
         firstAbove[j]++;
@@ -466,7 +486,7 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         below += firstAbove[j];
         const double model =
             best.alpha * inlierCdf(rho, best.scale) / inT + (1 - best.alpha) * outlierCdf(rho) / outMass;
-        const double e = (double)below / used.size() - model;
+        const double e = (double)below / used - model;
         ss += e * e;
     }
     best.residual = std::sqrt(ss / cdfPoints);
