@@ -120,17 +120,28 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 
 // The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
 // no fewer runs than the best USAC flag's. Not met (BEEM 30 of 39, USAC_DEFAULT 33), hence disabled;
-// run it with --gtest_also_run_disabled_tests. Where the runs are lost (seeds 0-2, the prior of
-// issue #14):
-// - pair 2 (all three seeds): its matches sit in one region and every method's F is 72-93 px off
-//   on the board (the ground-truth F fits the matches worse than those: truncated Sampson cost 243
-//   against 235), and on pair 7 every method's is 1.8-2.0 px off. So 95% (37 runs) is out of reach
-//   of every method on this rig.
-// - pair 8 (all three seeds): BEEM's F is 3-7 px off, USAC's within 0.1. BEEM's F has 208
-//   SIFT-consistent matches and the ground-truth F 200: the search finds the larger support it
-//   looks for, on a scene that is almost one plane.
-// - pair 1, seed 0: the search ends on a support of 120 where the other seeds find 126-127 (and
-//   USAC_DEFAULT's F has 130 centres within the threshold).
+// run it with --gtest_also_run_disabled_tests. Where the runs are lost (pairs counted from 0, seeds
+// 0-2; measured on 2026-12-24):
+// - pair 2 (all three seeds, every method): its matches sit in one region and every method's F is
+//   72-93 px off on the board (the ground-truth F fits the matches worse than those: truncated
+//   Sampson cost 243 against 235). On pair 7 the USAC flags' F is 1.9 px off in every run, BEEM's
+//   on seed 2 only (0.31 px on seeds 0 and 1); there the 1.9 px model has more support and a lower
+//   truncated Sampson cost than the 0.31 px one. So 95% (37 runs) is out of reach of every method
+//   on this rig.
+// - pair 8 (all three seeds): BEEM's F is 2.4-7.3 px off, USAC_DEFAULT's within 0.1. BEEM's F has
+//   204-207 SIFT-consistent matches and the ground-truth F 200: the search finds the larger support
+//   it looks for. Its extra members are wrong matches on the board's repeated squares, shifted
+//   70-80 px along the epipolar lines (13 locations, 11 of them on one homography: a "ghost"
+//   board), and about 15% of every support are matches repeated at the same two locations (one
+//   keypoint per orientation, which firstOfCopies keeps apart). A truncated Sampson cost over the
+//   centres prefers USAC's F (244.9 against 246.2-252.7), but a final local optimisation by that
+//   cost (50 inner samples of 14) moved pair 7's seeds 0 and 1 to the 1.9 px model and made the
+//   N = 1000 training scenes with many inliers 18 times slower (0.18 -> 3.3 ms); counting each
+//   location pair once fixed pair 8 and broke four other runs.
+// - pair 1, seeds 0 and 1: the search confirms a wrong support (120 and 119 members, 23 and 11 px;
+//   not degenerate, P_q = 1 from the fourth global sample) by the global samples of eq. (1) at
+//   its share of the P_in mass (9 on seed 0); seed 2 finds 126 members at once (1.22 px), and
+//   USAC_DEFAULT's F has 130 centres within the threshold.
 TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
     const CornerErrors& errors = chessboardCornerErrors();
     const int beemGood = goodRuns(errors.perMethod[METHOD_BEEM]);
