@@ -237,8 +237,8 @@ TEST(BEEM_PriorDetectors, inlier_rate_of_degraded_akaze_pairs_does_not_collapse)
 }
 
 // Issue #14's bars, as BEEM_Prior_Real checks them for SIFT, are not met by the binary detectors'
-// priors (measured, mean |alpha-hat - alpha|: ORB 0.22 clean, 0.20 degraded with one collapse, graf
-// 0.21 -> 0.01; AKAZE 0.23 and 0.16): both overestimate alpha on most test pairs, whose inlier ratios
+// priors (measured, mean |alpha-hat - alpha|: ORB 0.19 clean, 0.16 degraded with one collapse, graf
+// 0.21 -> 0.00; AKAZE 0.23 and 0.16): both overestimate alpha on most test pairs, whose inlier ratios
 // are lower than those of the training warps (modules/beem/doc/priors.md). With each pair's own
 // labelled densities (in brackets) the errors are ORB 0.073 clean and 0.082 degraded, AKAZE 0.070
 // and 0.080: the clean bar is below that floor, the degraded one is not. Disabled; run them with
