@@ -169,7 +169,7 @@ void writeRealCell(std::ostream& md, const RealRow& row, int m) {
 struct ProfileRow {
     int n = 0;
     double rate = 0, share = 0;
-    std::vector<double> total, prior, points, search, refine;
+    std::vector<double> total, input, prior, points, search, refine, usacDefault;
 };
 
 // "| a | b |" for the leading columns, one per method, and the BEEM / USAC_DEFAULT ratio; then the
@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
         "{out-png | modules/beem/doc/benchmark.png | plot}"
         "{out-csv | | optional CSV of every cell and method}"
         "{real | true | also time the real pairs: aloe at 1/2 and full size, the chessboard rig, graf1/graf3}"
-        "{profile-sizes | 300,10000 | N of the per-stage profile of BEEM (empty: none)}"
+        "{profile-sizes | 300,1000,3000,10000 | N of the per-stage profile of BEEM (empty: none)}"
         "{command | | the command to quote in the report (scripts/benchmark.sh passes its own)}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Times BEEM against OpenCV's USAC and RANSAC on synthetic scenes; writes a report, a plot.");
@@ -363,11 +363,18 @@ int main(int argc, char** argv) {
                     Mat mask;
                     const int64 t0 = getTickCount();
                     findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
-                    row.total.push_back(1000.0 * (double)(getTickCount() - t0) / getTickFrequency());
+                    const double total = 1000.0 * (double)(getTickCount() - t0) / getTickFrequency();
+                    row.total.push_back(total);
+                    // What the four stages leave out: reading and checking the input, copies and
+                    // the ratio test, before the stage timer starts.
+                    row.input.push_back(total - report.priorTime - report.pointsTime - report.searchTime -
+                                        report.refineTime);
                     row.prior.push_back(report.priorTime);
                     row.points.push_back(report.pointsTime);
                     row.search.push_back(report.searchTime);
                     row.refine.push_back(report.refineTime);
+                    row.usacDefault.push_back(
+                        beem::runMethod(c, beem::METHOD_USAC_DEFAULT, threshold, maxIters, r).milliseconds);
                 }
                 profileRows.push_back(row);
             }
@@ -502,16 +509,24 @@ int main(int argc, char** argv) {
     }
     if (!profileRows.empty()) {
         md << "\n## Where BEEM's time goes\n\nBEEMReport's stage times, median ms over the runs of each cell "
-              "(each column its own median): the inlier-rate fit and P_in (prior), the four points of every "
-              "keypoint (points), the search of Algorithm 1 with the scorer's set-up (search), the final "
-              "rank-2 refit (refine), and the whole call.\n\n"
-              "| N | inlier rate | deg. share | prior | points | search | refine | total |\n"
-              "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-        for (const ProfileRow& row : profileRows)
+              "(each column its own median): reading and checking the input, the copies and the ratio test "
+              "(input: the whole call less the four stages), the inlier-rate fit and P_in (prior), the four "
+              "points of every keypoint (points), the search of Algorithm 1 with the scorer's set-up "
+              "(search), the final rank-2 refit (refine), and the whole call; then USAC_DEFAULT's call on "
+              "the same scenes, run after BEEM's, and BEEM's search and refit together against it.\n\n"
+              "| N | inlier rate | deg. share | input | prior | points | search | refine | total | "
+              "USAC_DEFAULT | (search + refine) / USAC_DEFAULT |\n"
+              "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+        for (const ProfileRow& row : profileRows) {
+            std::vector<double> core(row.search.size());
+            for (size_t r = 0; r < core.size(); r++) core[r] = row.search[r] + row.refine[r];
             md << "| " << row.n << " | " << row.rate << " | " << row.share << " | "
-               << formatMs(median(row.prior)) << " | " << formatMs(median(row.points)) << " | "
-               << formatMs(median(row.search)) << " | " << formatMs(median(row.refine)) << " | "
-               << formatMs(median(row.total)) << " |\n";
+               << formatMs(median(row.input)) << " | " << formatMs(median(row.prior)) << " | "
+               << formatMs(median(row.points)) << " | " << formatMs(median(row.search)) << " | "
+               << formatMs(median(row.refine)) << " | " << formatMs(median(row.total)) << " | "
+               << formatMs(median(row.usacDefault)) << " | "
+               << format("%.2f", median(core) / median(row.usacDefault)) << " |\n";
+        }
     }
 
     // ---- Plot: time against inlier rate at one N, time against N at one inlier rate.
