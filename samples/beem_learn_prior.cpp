@@ -79,13 +79,13 @@ LabelledWarp labelWarp(const beem::TwoViewCase& inOriginalFrame, const Matx33d& 
 }
 
 // A random homography about the image centre: rotation (uniform in +-@p maxRotation degrees, 30 by
-// default), scale, perspective and a shift; with @p tilted also the foreshortening of a plane seen
-// 37-63 degrees off its normal (an affine tilt of 0.45-0.8 in a random direction), the viewpoint
-// change of a real pair. The angle is drawn for every range, 0 too, so that the other draws of @p rng
-// stay those of the default.
-Matx33d randomHomography(RNG& rng, Size size, bool tilted, double maxRotation) {
+// default), scale (e^u, u uniform in +-@p maxLogScale, 0.25 by default), perspective and a shift;
+// with @p tilted also the foreshortening of a plane seen 37-63 degrees off its normal (an affine tilt
+// of 0.45-0.8 in a random direction), the viewpoint change of a real pair. The angle and the scale
+// are drawn for every range, 0 too, so that the other draws of @p rng stay those of the default.
+Matx33d randomHomography(RNG& rng, Size size, bool tilted, double maxRotation, double maxLogScale) {
     const double angle = rng.uniform(-maxRotation, maxRotation) * CV_PI / 180,
-                 scale = std::exp(rng.uniform(-0.25, 0.25));
+                 scale = std::exp(rng.uniform(-maxLogScale, maxLogScale));
     const double cx = size.width / 2.0, cy = size.height / 2.0;
     const Matx33d T(1, 0, -cx, 0, 1, -cy, 0, 0, 1), Ti(1, 0, cx, 0, 1, cy, 0, 0, 1);
     const double p = tilted ? 8e-4 : 4e-4;
@@ -556,6 +556,7 @@ int main(int argc, char** argv) {
         "(RatioPrior::setInlierStretchRange; "
         "lo,hi, or one value): what the alpha fit searches}"
         "{max-rotation | 30 | the training warps' rotation is drawn uniformly in +-this many degrees}"
+        "{max-scale | 0.25 | the training warps' scale is e^u, u drawn uniformly in +-this}"
         "{seed | 1 | random seed}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Learns the ratio densities and P_om samples of BEEM's priors from real images.");
@@ -590,6 +591,12 @@ int main(int argc, char** argv) {
     if (!(maxRotation >= 0 && maxRotation <= 180)) {
         std::fprintf(stderr, "--max-rotation=%s: degrees in [0, 180]\n",
                      parser.get<std::string>("max-rotation").c_str());
+        return 2;
+    }
+    const double maxScale = parser.get<double>("max-scale");
+    if (!(maxScale >= 0 && maxScale <= 2)) {
+        std::fprintf(stderr, "--max-scale=%s: a log scale in [0, 2]\n",
+                     parser.get<std::string>("max-scale").c_str());
         return 2;
     }
 
@@ -711,7 +718,7 @@ int main(int argc, char** argv) {
         const Mat img = load(dir, images[k]);
         for (int w = 0; w < parser.get<int>("warps"); w++) {
             // Four kinds in turn: sharp, degraded, tilted, tilted and degraded.
-            const Matx33d H = randomHomography(rng, img.size(), w % 4 >= 2, maxRotation);
+            const Matx33d H = randomHomography(rng, img.size(), w % 4 >= 2, maxRotation, maxScale);
             Mat warped;
             warpPerspective(img, warped, Mat(H), img.size(), INTER_LINEAR, BORDER_REFLECT);
             beem::Degradation d;
@@ -817,6 +824,7 @@ int main(int argc, char** argv) {
           << "--warps=" << parser.get<int>("warps") << " --seed=" << parser.get<int>("seed")
           << " --threshold=" << threshold << " --stretch=" << format("%g,%g", stretchLo, stretchHi)
           << (maxRotation != 30 ? format(" --max-rotation=%g", maxRotation) : std::string())
+          << (maxScale != 0.25 ? format(" --max-scale=%g", maxScale) : std::string())
           << (realInSamples ? " --real-in-samples=true" : "")
           << " --inc=<this file>\n"
              "// from the training images of Debian's opencv-doc (modules/beem/doc/priors.md), none of "
