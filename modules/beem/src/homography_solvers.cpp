@@ -1,8 +1,8 @@
 // This file is part of the beem module. See README.md at the top of the repository.
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include "fundamental_solvers.hpp"
+#include "normal_matrix.hpp"
 #include "point_normalization.hpp"
 #include "precomp.hpp"
 
@@ -31,17 +31,17 @@ int homography4pt(const PointPair pairs[4], Eigen::Matrix3d& H) {
 }
 
 // The plane test of SupportDegeneracy has its own least-squares fit, on centres it has already
-// normalized, with the inverse iteration of the eight-point fits (its results are kept as they were
-// measured); this one normalizes the pairs itself and uses the eigensolver, on the few supports of
-// plane_parallax.cpp.
+// normalized (its results are kept as they were measured); this one normalizes the pairs itself,
+// for the few supports of plane_parallax.cpp.
 int homographyLeastSquares(const PointPair* pairs, int n, Eigen::Matrix3d& H) {
     if (n < 4) return 0;
     Normalization t1, t2;
     if (!computeNormalizations(pairs, nullptr, n, t1, t2)) return 0;
     // The DLT in the normalized frames: h minimises the algebraic error sum |x2 x (H x1)|^2 (two rows
-    // a pair) at |h| = 1, the smallest eigenvector of the normal matrix.
-    Eigen::Matrix<double, 9, 9> M = Eigen::Matrix<double, 9, 9>::Zero();
-    Eigen::Matrix<double, 9, 1> r1, r2;
+    // a pair) at |h| = 1, the null vector of the normal matrix (nullSpace: none when a second
+    // eigenvalue is near zero, for three of four on a line, or copies).
+    Matrix9d M = Matrix9d::Zero();
+    Vector9d r1, r2;
     for (int i = 0; i < n; i++) {
         const double x = t1.s * (pairs[i][0] - t1.cx), y = t1.s * (pairs[i][1] - t1.cy);
         const double u = t2.s * (pairs[i][2] - t2.cx), v = t2.s * (pairs[i][3] - t2.cy);
@@ -50,12 +50,9 @@ int homographyLeastSquares(const PointPair* pairs, int n, Eigen::Matrix3d& H) {
         M.selfadjointView<Eigen::Lower>().rankUpdate(r1);
         M.selfadjointView<Eigen::Lower>().rankUpdate(r2);
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(M.selfadjointView<Eigen::Lower>());
-    if (eig.info() != Eigen::Success) return 0;
-    // A second (near-)zero eigenvalue: the pairs do not fix H (three of four on a line, or copies).
-    const double scale = M.trace();
-    if (!(scale > 0 && std::isfinite(scale)) || !(eig.eigenvalues()(1) > 1e-14 * scale)) return 0;
-    const Eigen::Matrix<double, 9, 1> h = eig.eigenvectors().col(0);
+    M.triangularView<Eigen::StrictlyUpper>() = M.transpose();
+    Vector9d h;
+    if (!nullSpace(M, 1, &h)) return 0;
     Eigen::Matrix3d Hn;
     Hn << h(0), h(1), h(2), h(3), h(4), h(5), h(6), h(7), h(8);
     H = t2.matrix().inverse() * Hn * t1.matrix();
