@@ -338,15 +338,27 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     // instructions (N = 300 and |C| = 3170).
     // Read where they are, without a copy of the used ones, and binned by a multiplication (with
     // the copy and a division a ratio, the fit took 0.062 ms at |C| = 8261 instead of 0.047).
+    // The same pass counts them for the CDF residual at the fit, as fitInlierRate reports it: the
+    // empirical CDF at the N_R points by counting each ratio at the first point at or above it (the
+    // same counts as a search in the sorted ratios, without the sort: 6% of a call on aloe at 1/2
+    // scale).
     const int bins = 125;
     std::vector<double> count(bins, 0.0);
     const double toBin = bins / ratioThreshold;
+    std::vector<float> rhoAt(cdfPoints);
+    for (int j = 0; j < cdfPoints; j++) rhoAt[j] = (float)((j + 1) * ratioThreshold / (cdfPoints + 1));
+    std::vector<int> firstAbove(cdfPoints + 1, 0);
+    const double toPoint = (cdfPoints + 1) / ratioThreshold;
     size_t used = 0;
-    for (float r : ratios)
-        if (r <= ratioThreshold) {
-            count[std::min(bins - 1, (int)(r * toBin))] += 1;
-            used++;
-        }
+    for (float r : ratios) {
+        if (!(r <= ratioThreshold)) continue;
+        count[std::min(bins - 1, (int)(r * toBin))] += 1;
+        used++;
+        int j = std::min(cdfPoints - 1, std::max(0, (int)(r * toPoint) - 1));
+        while (j > 0 && r <= rhoAt[j - 1]) j--;
+        while (j < cdfPoints && r > rhoAt[j]) j++;
+        firstAbove[j]++;
+    }
     if (used == 0) return best;
     std::vector<double> center, weight;
     for (int b = 0; b < bins; b++)
@@ -464,20 +476,7 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         for (int k = std::max(0, coarse - 3); k <= std::min(steps - 1, coarse + 3); k++)
             if (k != coarse) tryScale(k);
     }
-    // The CDF residual at the fit, as fitInlierRate reports it. The empirical CDF at the N_R points
-    // by counting each ratio at the first point at or above it (the same counts as a search in the
-    // sorted ratios, without the sort: 6% of a call on aloe at 1/2 scale).
-    std::vector<float> rhoAt(cdfPoints);
-    for (int j = 0; j < cdfPoints; j++) rhoAt[j] = (float)((j + 1) * ratioThreshold / (cdfPoints + 1));
-    std::vector<int> firstAbove(cdfPoints + 1, 0);
-    const double toPoint = (cdfPoints + 1) / ratioThreshold;
-    for (float r : ratios) {
-        if (!(r <= ratioThreshold)) continue;
-        int j = std::min(cdfPoints - 1, std::max(0, (int)(r * toPoint) - 1));
-        while (j > 0 && r <= rhoAt[j - 1]) j--;
-        while (j < cdfPoints && r > rhoAt[j]) j++;
-        firstAbove[j]++;
-    }
+    // The CDF residual at the fit, from the counts of the first pass.
     const double inT = std::max(1e-12, inlierCdf(ratioThreshold, best.scale));
     double ss = 0;
     int below = 0;
