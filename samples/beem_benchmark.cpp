@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
                     const double total = 1000.0 * (double)(getTickCount() - t0) / getTickFrequency();
                     row.total.push_back(total);
                     // What the four stages leave out: reading and checking the input, copies and
-                    // the ratio test, before the stage timer starts.
+                    // the ratio test before the first, writing the mask and F after the last.
                     row.input.push_back(total - report.priorTime - report.pointsTime - report.searchTime -
                                         report.refineTime);
                     row.prior.push_back(report.priorTime);
@@ -509,10 +509,11 @@ int main(int argc, char** argv) {
     }
     if (!profileRows.empty()) {
         md << "\n## Where BEEM's time goes\n\nBEEMReport's stage times, median ms over the runs of each cell "
-              "(each column its own median): reading and checking the input, the copies and the ratio test "
-              "(input: the whole call less the four stages), the inlier-rate fit and P_in (prior), the four "
-              "points of every keypoint (points), the search of Algorithm 1 with the scorer's set-up "
-              "(search), the final rank-2 refit (refine), and the whole call; then USAC_DEFAULT's call on "
+              "(each column its own median): reading and checking the input, the copies and the ratio test, "
+              "and writing the mask and F (input: the whole call less the four stages), the inlier-rate "
+              "fit and P_in (prior), the four points of every keypoint (points), the search of Algorithm 1 "
+              "with the scorer's set-up (search), the final rank-2 refit (refine), and the whole call; then "
+              "USAC_DEFAULT's call on "
               "the same scenes, run after BEEM's, and BEEM's search and refit together against it.\n\n"
               "| N | inlier rate | deg. share | input | prior | points | search | refine | total | "
               "USAC_DEFAULT | (search + refine) / USAC_DEFAULT |\n"
