@@ -83,6 +83,23 @@ std::string cellName(int n, double rate, double share) {
     return s.str();
 }
 
+// The order in which the methods run on run @p run of a grid cell or a set of real pairs (@p name):
+// a permutation drawn afresh for each run (seeded by both, so that a report can be made again), so
+// that every method is first, last and after every other one about equally often. A rotation of
+// one order (the earlier scheme) spreads the first place but keeps each method's predecessor: BEEM
+// always ran after FM_RANSAC, and the USAC flags after each other, whose shared code and tables
+// the one before had just used.
+std::vector<int> runOrder(size_t methods, const std::string& name, int run) {
+    std::vector<int> order(methods);
+    for (size_t k = 0; k < methods; k++) order[k] = (int)k;
+    uint64 seed = 1469598103934665603ull ^ (uint64)run;
+    for (char ch : name) seed = (seed ^ (uchar)ch) * 1099511628211ull;
+    RNG rng(seed);
+    for (size_t k = 0; k + 1 < methods; k++)
+        std::swap(order[k], order[k + rng.uniform(0, (int)(methods - k))]);
+    return order;
+}
+
 // The grid value nearest to the requested one, so that --plot-n=300 works with any --sizes.
 template <typename T>
 T nearest(const std::vector<T>& values, double wanted, bool logScale) {
@@ -283,9 +300,9 @@ int main(int argc, char** argv) {
                 const std::string cell = cellName(n, rate, share);
                 for (int r = 0; r < runs; r++) {
                     const beem::TwoViewCase c = cellScene(n, rate, share, r);
-                    // Rotating the order spreads any first-call or order effect over all methods.
+                    const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
                     for (size_t k = 0; k < grid.methods.size(); k++) {
-                        const int m = grid.methods[(k + (size_t)r) % grid.methods.size()];
+                        const int m = grid.methods[(size_t)order[k]];
                         const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
                         failedCalls += run.F.empty();
                         table.add(cell, m, beem::scoreRun(c, run), run.milliseconds);
@@ -320,10 +337,11 @@ int main(int argc, char** argv) {
                 const beem::TwoViewCase c = beem::usableSubset(full, 0.8);
                 row.usable += (int)c.ratios.size();
                 row.labelled = row.labelled && !c.labels.empty();
-                for (int r = 0; r < runs; r++)
+                for (int r = 0; r < runs; r++) {
+                    // The methods, and points-only BEEM (kPointsOnly) among them, in a fresh order.
+                    const std::vector<int> order = runOrder(grid.methods.size() + 1, row.name, r);
                     for (size_t k = 0; k <= grid.methods.size(); k++) {
-                        // The methods in rotated order, and points-only BEEM (kPointsOnly) among them.
-                        const size_t slot = (k + (size_t)r) % (grid.methods.size() + 1);
+                        const size_t slot = (size_t)order[k];
                         const int m = slot < grid.methods.size() ? grid.methods[slot] : kPointsOnly;
                         const beem::MethodRun run = m == kPointsOnly
                                                         ? pointsOnlyRun(c, threshold, maxIters, r)
@@ -333,6 +351,7 @@ int main(int argc, char** argv) {
                         row.runs[m]++;
                         if (!c.labels.empty()) row.successes[m] += beem::scoreRun(c, run).success;
                     }
+                }
             }
             row.usable /= (int)set.second.size();
             std::fprintf(stderr, "%-40s", row.name.c_str());
@@ -421,7 +440,8 @@ int main(int argc, char** argv) {
        << ", confidence 0.99; USAC_PROSAC gets the points sorted by ratio\n"
        << "- Time: the estimator call alone (beem::runMethod), median over the runs (the upper one of "
           "an even count), in ms. In each run all methods work on the same scene one after the other, "
-          "in rotated order, in this one process\n"
+          "in an order drawn for that run (so that each method comes first, last and after each other one "
+          "about equally often), in this one process\n"
        << "- BEEM / USAC_DEFAULT: median BEEM time over median USAC_DEFAULT time in the same cell\n"
        << "- Success (the %): beem::isSuccess through beem::scoreRun on the given correspondences: the "
           "mask holds >= 75% of the labelled inliers and >= 50% of those off the degenerate "
