@@ -26,6 +26,12 @@
 // should be 300000 or more so that no test or benchmark scene is among them. The N = 100, 10%
 // cells on seeds 300000-300999 chose BEEMParams::wholeSmallBestFit, the refinement's pencil and
 // BEEMParams::planeAndParallax (--parallax=0 turns it off).
+// --twins=T gives each correspondence of every scene a location twin with probability T
+// (beem::addLocationTwins: another orientation at the same two places, as SIFT gives; 0.12 is the
+// share of the prior's real training pairs), and --locations=0 turns BEEMParams::countLocationsOnce
+// off: with --scale=12 and T = 0.12, 4506 of 4560 successes and 107 samples a search with the rule,
+// 4417 and 272 without it (the chance supports of twinned wrong matches reach P_q near 1, and local
+// exploration around them runs for hundreds of samples), 4511 and 94 without twins.
 // --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
 // directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
 // per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
@@ -80,6 +86,8 @@ int main(int argc, char** argv) {
         "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
         "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
         "{parallax | -1 | BEEMParams::planeAndParallax (0 or 1; -1: its default)}"
+        "{twins | 0 | share of the correspondences given a location twin (beem::addLocationTwins)}"
+        "{locations | -1 | BEEMParams::countLocationsOnce (0 or 1; -1: its default)}"
         "{search-seed | 0 | added to each BEEMParams::randomSeed}"
         "{real-pairs | false | also the prior's training image pairs (needs opencv-doc)}"
         "{cell | | N,rate,share: one benchmark-like cell instead of the sets}"
@@ -95,6 +103,19 @@ int main(int argc, char** argv) {
     const int whole = parser.get<int>("whole");
     const int parallax = parser.get<int>("parallax");
     const int searchSeed = parser.get<int>("search-seed");
+    const double twins = parser.get<double>("twins");
+    const int locations = parser.get<int>("locations");
+    if (!(twins >= 0 && twins <= 1)) {
+        std::fprintf(stderr, "beem_search_training: --twins must be in [0, 1]\n");
+        return 1;
+    }
+    // A scene with location twins added (none at --twins=0), before the ratio test as a matcher's
+    // output would have them.
+    const auto scene = [&](const beem::SyntheticSceneParams& p) {
+        beem::TwoViewCase c = beem::makeSyntheticScene(p);
+        if (twins > 0) beem::addLocationTwins(c, twins, p.seed);
+        return beem::usableSubset(c);
+    };
     if (scale < 1 || scale > 12) {
         std::fprintf(stderr, "beem_search_training: --scale must be 1 to 12\n");
         return 1;
@@ -108,6 +129,7 @@ int main(int argc, char** argv) {
         if (unrelated >= 0) p.unrelatedInlierRate = unrelated;
         if (whole >= 0) p.wholeSmallBestFit = whole != 0;
         if (parallax >= 0) p.planeAndParallax = parallax != 0;
+        if (locations >= 0) p.countLocationsOnce = locations != 0;
         return p;
     };
     const std::string cell = parser.get<std::string>("cell");
@@ -129,7 +151,7 @@ int main(int argc, char** argv) {
             p.degenerateShare = share;
             p.kind = share > 0 ? beem::SCENE_DOMINANT_PLANE : beem::SCENE_GENERAL;
             p.seed = (uint64)seed;
-            const beem::TwoViewCase c = beem::usableSubset(beem::makeSyntheticScene(p));
+            const beem::TwoViewCase c = scene(p);
             Mat mask;
             BEEMReport report;
             const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask,
@@ -167,10 +189,10 @@ int main(int argc, char** argv) {
             p.seed = 100000 + 1000 * (uint64)row + (uint64)i;
             beem::TwoViewCase c;
             try {
-                c = beem::usableSubset(beem::makeSyntheticScene(p));
+                c = scene(p);
             } catch (const cv::Exception&) {  // no room for the repeated-structure outliers: another scene
                 p.seed += 500;
-                c = beem::usableSubset(beem::makeSyntheticScene(p));
+                c = scene(p);
             }
             const BEEMParams params = withOptions(i);
             Mat mask;

@@ -119,29 +119,26 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 }
 
 // The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
-// no fewer runs than the best USAC flag's. Not met (BEEM 30 of 39, USAC_DEFAULT 33), hence disabled;
+// no fewer runs than the best USAC flag's. Not met (BEEM 32 of 39, USAC_DEFAULT 33), hence disabled;
 // run it with --gtest_also_run_disabled_tests. Where the runs are lost (pairs counted from 0, seeds
-// 0-2; measured on 2026-12-24):
+// 0-2; measured on 2026-12-24, with BEEMParams::countLocationsOnce):
 // - pair 2 (all three seeds, every method): its matches sit in one region and every method's F is
 //   72-93 px off on the board (the ground-truth F fits the matches worse than those: truncated
 //   Sampson cost 243 against 235). On pair 7 the USAC flags' F is 1.9 px off in every run, BEEM's
-//   on seed 2 only (0.31 px on seeds 0 and 1); there the 1.9 px model has more support and a lower
-//   truncated Sampson cost than the 0.31 px one. So 95% (37 runs) is out of reach of every method
-//   on this rig.
-// - pair 8 (all three seeds): BEEM's F is 2.4-7.3 px off, USAC_DEFAULT's within 0.1. BEEM's F has
-//   204-207 SIFT-consistent matches and the ground-truth F 200: the search finds the larger support
-//   it looks for. Its extra members are wrong matches on the board's repeated squares, shifted
-//   70-80 px along the epipolar lines (13 locations, 11 of them on one homography: a "ghost"
-//   board), and about 15% of every support are matches repeated at the same two locations (one
-//   keypoint per orientation, which firstOfCopies keeps apart). A truncated Sampson cost over the
-//   centres prefers USAC's F (244.9 against 246.2-252.7), but a final local optimisation by that
-//   cost (50 inner samples of 14) moved pair 7's seeds 0 and 1 to the 1.9 px model and made the
-//   N = 1000 training scenes with many inliers 18 times slower (0.18 -> 3.3 ms); counting each
-//   location pair once fixed pair 8 and broke four other runs.
-// - pair 1, seeds 0 and 1: the search confirms a wrong support (120 and 119 members, 23 and 11 px;
-//   not degenerate, P_q = 1 from the fourth global sample) by the global samples of eq. (1) at
-//   its share of the P_in mass (9 on seed 0); seed 2 finds 126 members at once (1.22 px), and
-//   USAC_DEFAULT's F has 130 centres within the threshold.
+//   on seed 1 only (0.31-0.34 px on seeds 0 and 2); there the 1.9 px model has more support and a
+//   lower truncated Sampson cost than the 0.31 px one. So 95% (37 runs) is out of reach of every
+//   method on this rig.
+// - pair 8, which BEEM lost in all three runs (2.4-7.3 px) before countLocationsOnce, is now within
+//   0.3 px in each. Its extra members were wrong matches on the board's repeated squares, 70-80 px
+//   along the epipolar lines, and about 15% of every support were twins: matches repeated at the
+//   same two locations with another orientation (13% of the pair's matches are such twins, 16% of
+//   its wrong ones), each counted twice. The rule was chosen on training scenes with twins, not
+//   on this pair (BEEMParams::countLocationsOnce).
+// - pair 1, seeds 1 and 2 (3.5 and 43 px), and pair 11, seed 2 (66 px): a wrong support confirmed
+//   at P_q = 1 by the global samples of eq. (1) at its share of the P_in mass, where the other
+//   seeds find the true one (before the rule, pair 1 lost seeds 0 and 1 in the same way, with
+//   supports of 120 and 119 members against USAC_DEFAULT's 130 centres; which seeds lose moves with
+//   the search's order of C).
 TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
     const CornerErrors& errors = chessboardCornerErrors();
     const int beemGood = goodRuns(errors.perMethod[METHOD_BEEM]);

@@ -387,6 +387,20 @@ TEST(BEEM_BadInput, duplicated_correspondences_change_nothing) {
     for (int field = 0; field < 4; field++) re.push_back(re[field]);
     findFundamentalMatBEEM(e.k1, e.k2, re, m, BEEMParams(), report);
     EXPECT_EQ(0, report.duplicates);
+    // It is a match at the same two locations (BEEMParams::countLocationsOnce): counted once, with
+    // its location's value in the mask.
+    EXPECT_EQ(4, report.sameLocation);
+    BEEMReport base;
+    findFundamentalMatBEEM(c.k1, c.k2, c.ratios, noArray(), BEEMParams(), base);
+    EXPECT_EQ(base.usedCorrespondences, report.usedCorrespondences);
+    for (int field = 0; field < 4; field++) EXPECT_EQ(m.at<uchar>(field), m.at<uchar>(200 + field)) << field;
+    BEEMParams every;
+    every.countLocationsOnce = false;
+    findFundamentalMatBEEM(e.k1, e.k2, re, m, every, report);
+    EXPECT_EQ(0, report.sameLocation);
+    int passing = 0;  // of the four, those that the ratio test keeps
+    for (int field = 0; field < 4; field++) passing += re[field] <= every.ratioThreshold;
+    EXPECT_EQ(base.usedCorrespondences + passing, report.usedCorrespondences);
 }
 
 }  // namespace

@@ -207,6 +207,58 @@ TEST(BEEM_Estimator, blurred_pair_keeps_its_priors) {
     EXPECT_GE(successes, runs - 1);
 }
 
+// SIFT gives a keypoint one copy per dominant orientation, and the copies of a match, right or
+// wrong, match each other too (BEEMParams::countLocationsOnce). A twin of a wrong match supports
+// every model that the match supports, so twinned wrong matches make chance supports that P_om does
+// not expect, and the search trusts them (P_q near 1) and explores around them. Counted once, the
+// search sees one correspondence per location pair: it succeeds at least as often, with clearly
+// fewer samples (at least halved: without the rule, one chance support trusted for a few hundred
+// local samples costs more than these searches take in all), and the mask gives each twin its
+// location's value.
+TEST(BEEM_Estimator, location_twins_count_once) {
+    const int runs = 20;
+    int successOnce = 0, successEvery = 0;
+    long samplesOnce = 0, samplesEvery = 0;
+    for (int s = 0; s < runs; s++) {
+        TwoViewCase c = syntheticScene(SCENE_GENERAL, 0.08, 0.0, 300, 760 + s);
+        addLocationTwins(c, 0.12, 760 + s);  // the share of the prior's real training pairs
+        const TwoViewCase u = usableSubset(c);
+        BEEMParams once, every;
+        every.countLocationsOnce = false;
+        once.randomSeed = every.randomSeed = s;
+        Mat m1, m2;
+        BEEMReport a, b;
+        const Mat F1 = findFundamentalMatBEEM(u.keypoints1, u.keypoints2, u.ratios, m1, once, a);
+        const Mat F2 = findFundamentalMatBEEM(u.keypoints1, u.keypoints2, u.ratios, m2, every, b);
+        successOnce += !F1.empty() && isSuccess(u, m1);
+        successEvery += !F2.empty() && isSuccess(u, m2);
+        samplesOnce += a.iterations;
+        samplesEvery += b.iterations;
+        // Every correspondence is used without the rule; with it, all but one at each location pair.
+        int twins = 0;
+        for (size_t i = 0; i < u.ratios.size(); i++)
+            for (size_t j = 0; j < i; j++)
+                if (u.keypoints1[i].pt == u.keypoints1[j].pt && u.keypoints2[i].pt == u.keypoints2[j].pt) {
+                    twins++;
+                    if (!F1.empty()) {
+                        EXPECT_EQ(m1.at<uchar>((int)i), m1.at<uchar>((int)j)) << s << ": " << i;
+                    }
+                    break;
+                }
+        EXPECT_LT(0, twins) << s;
+        EXPECT_EQ(twins, a.sameLocation) << s;
+        EXPECT_EQ(0, b.sameLocation) << s;
+        EXPECT_EQ((int)u.ratios.size(), b.usedCorrespondences) << s;
+        EXPECT_EQ((int)u.ratios.size() - twins, a.usedCorrespondences) << s;
+        EXPECT_EQ(0, a.duplicates) << s;
+    }
+    std::cout << "Location twins (12% of the matches): success " << successOnce << " / " << runs
+              << " counted once, " << successEvery << " counted each; mean samples "
+              << (double)samplesOnce / runs << " against " << (double)samplesEvery / runs << "\n";
+    EXPECT_GE(successOnce, successEvery);
+    EXPECT_LT(2 * samplesOnce, samplesEvery);
+}
+
 TEST(BEEM_Estimator, learned_prior_needs_fewer_global_samples_than_a_flat_one) {
     // With a flat prior (the same density for inliers and outliers) P_in is the same for every
     // correspondence and global exploration samples uniformly; the learned prior weights the

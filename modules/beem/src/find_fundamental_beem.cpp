@@ -33,6 +33,7 @@ BEEMParams::BEEMParams()
       qualityFromGlobalSamples(true),
       wholeSmallBestFit(true),
       planeAndParallax(true),
+      countLocationsOnce(true),
       detector(beem::DETECTOR_SIFT) {}
 
 Ptr<beem::RatioPrior> BEEMParams::usedRatioPrior() const {
@@ -66,7 +67,8 @@ BEEMReport::BEEMReport()
       pointsTime(0),
       searchTime(0),
       refineTime(0),
-      duplicates(0) {}
+      duplicates(0),
+      sameLocation(0) {}
 
 namespace {
 
@@ -137,34 +139,24 @@ void checkKeypoints(const std::vector<KeyPoint>& k, const char* name) {
     }
 }
 
-// For each correspondence the first one with the same keypoints in both images (location, size and
-// angle): itself, unless it is a copy. Copies would count a match more than once in every support
-// and make chance models look significant.
-std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2) {
-    const size_t n = k1.size();
-    const auto key = [&](size_t i) {
-        const KeyPoint &a = k1[i], &b = k2[i];
-        // + 0.f: -0 and 0 are the same value, and hash alike.
-        const float v[8] = {a.pt.x + 0.f, a.pt.y + 0.f, b.pt.x + 0.f,  b.pt.y + 0.f,
-                            a.size + 0.f, b.size + 0.f, a.angle + 0.f, b.angle + 0.f};
-        // The eight floats as four 64-bit words, each multiplied by its own odd constant and the
-        // products combined (independent multiplies; FNV-1a's chain of eight dependent ones was a
-        // sixth of the call's own time outside the estimate), then mixed once more.
-        uint64 w[4];
-        std::memcpy(w, v, sizeof w);
-        uint64 h = (w[0] * 0x9e3779b97f4a7c15ull) ^ (w[1] * 0xc2b2ae3d27d4eb4full) ^
-                   (w[2] * 0x165667b19e3779f9ull) ^ (w[3] * 0xd6e8feb86659fd93ull);
-        h ^= h >> 32;
-        return h * 0x9e3779b97f4a7c15ull;
-    };
-    const auto same = [&](size_t i, size_t j) {
-        const KeyPoint &a = k1[i], &b = k2[i], &c = k1[j], &d = k2[j];
-        return a.pt == c.pt && b.pt == d.pt && a.size == c.size && b.size == d.size && a.angle == c.angle &&
-               b.angle == d.angle;
-    };
-    // An open-addressing table of the originals seen so far, by key (O(n); the sort it replaces was
-    // 8% of a call on aloe at 1/2 scale). Inputs come in index order, so an original is the first
-    // of its copies.
+// The mix of firstOfEqual's keys: each 64-bit word multiplied by its own odd constant and the
+// products combined (independent multiplies; FNV-1a's chain of eight dependent ones was a sixth of
+// the call's own time outside the estimate), then mixed once more.
+uint64 mixWords(const uint64* w, int count) {
+    static const uint64 kOdd[4] = {0x9e3779b97f4a7c15ull, 0xc2b2ae3d27d4eb4full, 0x165667b19e3779f9ull,
+                                   0xd6e8feb86659fd93ull};
+    uint64 h = 0;
+    for (int k = 0; k < count; k++) h ^= w[k] * kOdd[k];
+    h ^= h >> 32;
+    return h * 0x9e3779b97f4a7c15ull;
+}
+
+// For each of @p n items the first one equal to it (@p same), by @p key (a hash of the item):
+// itself, unless an earlier one is equal.
+template <typename Key, typename Same>
+std::vector<int> firstOfEqual(size_t n, const Key& key, const Same& same) {
+    // An open-addressing table of the first ones seen so far, by key (O(n); the sort it replaces
+    // was 8% of a call on aloe at 1/2 scale). Items come in index order, so the first one stays.
     // A slot holds the key's high half and its index together, in 8 bytes: one cache miss a
     // lookup, not two, and half the fresh memory of a table of 64-bit keys (same() decides).
     struct Slot {
@@ -187,6 +179,71 @@ std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vecto
         if (slot[s].index < 0) slot[s] = Slot{(uint32_t)(h >> 32), (int)i};
     }
     return first;
+}
+
+// For each correspondence the first one with the same keypoints in both images (location, size and
+// angle): itself, unless it is a copy. Copies would count a match more than once in every support
+// and make chance models look significant. A copy shares its locations: only the earlier members of
+// its group in @p atLocation (firstAtLocation) are compared, so that the one table of firstOfEqual
+// serves both (a second one for the copies was 4% of a call at |C| = 2500).
+std::vector<int> firstOfCopies(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2,
+                               const std::vector<int>& atLocation) {
+    const size_t n = atLocation.size();
+    std::vector<int> first(n), previous(n, -1), last(n, -1);  // each group's members, latest first
+    for (size_t i = 0; i < n; i++) {
+        const int g = atLocation[i];
+        first[i] = (int)i;
+        for (int j = last[g]; j >= 0; j = previous[j])
+            if (k1[i].size == k1[j].size && k2[i].size == k2[j].size && k1[i].angle == k1[j].angle &&
+                k2[i].angle == k2[j].angle) {
+                first[i] = first[j];
+                break;
+            }
+        previous[i] = last[g];
+        last[g] = (int)i;
+    }
+    return first;
+}
+
+// For each correspondence the first one at the same two locations (whatever their sizes and angles).
+std::vector<int> firstAtLocation(const std::vector<KeyPoint>& k1, const std::vector<KeyPoint>& k2) {
+    const auto key = [&](size_t i) {
+        const float v[4] = {k1[i].pt.x + 0.f, k1[i].pt.y + 0.f, k2[i].pt.x + 0.f, k2[i].pt.y + 0.f};
+        uint64 w[2];
+        std::memcpy(w, v, sizeof w);
+        return mixWords(w, 2);
+    };
+    const auto same = [&](size_t i, size_t j) { return k1[i].pt == k1[j].pt && k2[i].pt == k2[j].pt; };
+    return firstOfEqual(k1.size(), key, same);
+}
+
+std::vector<int> firstAtLocation(const std::vector<Point2d>& p1, const std::vector<Point2d>& p2) {
+    const auto key = [&](size_t i) {
+        const double v[4] = {p1[i].x + 0.0, p1[i].y + 0.0, p2[i].x + 0.0, p2[i].y + 0.0};
+        uint64 w[4];
+        std::memcpy(w, v, sizeof w);
+        return mixWords(w, 4);
+    };
+    const auto same = [&](size_t i, size_t j) { return p1[i] == p1[j] && p2[i] == p2[j]; };
+    return firstOfEqual(p1.size(), key, same);
+}
+
+// The correspondence that stands for each one (BEEMParams::countLocationsOnce): of those that are
+// not copies (@p first, firstOfCopies) at its two locations (@p atLocation, firstAtLocation), the one
+// of smallest ratio, the first of them on a tie (or without @p ratios), so that a location whose
+// first correspondence fails the ratio test and another passes it is still used.
+std::vector<int> locationStandIns(const std::vector<int>& first, const std::vector<int>& atLocation,
+                                  const std::vector<float>& ratios) {
+    const size_t n = first.size();
+    std::vector<int> best(n, -1);  // by the location's first correspondence
+    for (size_t i = 0; i < n; i++) {
+        if (first[i] != (int)i) continue;
+        int& b = best[atLocation[i]];
+        if (b < 0 || (!ratios.empty() && ratios[i] < ratios[b])) b = (int)i;
+    }
+    std::vector<int> standIn(n);
+    for (size_t i = 0; i < n; i++) standIn[i] = best[atLocation[i]];
+    return standIn;
 }
 
 std::vector<float> readRatios(InputArray ratios, size_t n) {
@@ -217,13 +274,15 @@ std::vector<float> readRatios(InputArray ratios, size_t n) {
 
 // The mask over all N, where a copy gets the value of the correspondence it copies; returns its
 // non-zero entries (BEEMReport::inliers).
-int writeMask(OutputArray mask, const std::vector<int>& first, const std::vector<int>& usedIndex,
+// Every correspondence gets the value of the one that stands for it (@p standIn: itself, or one
+// that stands for itself).
+int writeMask(OutputArray mask, const std::vector<int>& standIn, const std::vector<int>& usedIndex,
               const std::vector<int>& inliers) {
-    const int n = (int)first.size();
+    const int n = (int)standIn.size();
     std::vector<uchar> in(n, 0);
     for (int i : inliers) in[usedIndex[i]] = 1;
     int count = 0;
-    for (int i = 0; i < n; i++) count += in[i] = in[first[i]];
+    for (int i = 0; i < n; i++) count += in[i] = in[standIn[i]];
     if (mask.needed()) Mat(n, 1, CV_8U, in.data()).copyTo(mask);
     return count;
 }
@@ -251,11 +310,14 @@ beem::detail::SiftCorrespondence makePointCorrespondence(const Point2d& p1, cons
 // The used correspondences (ratio <= ratioThreshold; all of them without ratios), in an order drawn
 // from the seed, so that the search's sequential test can read C front to back as a random sample
 // (input order is often spatial: detectors emit keypoints by position). Copies (first[i] != i) are
-// left out of everything, the prior fit too (@p fitRatios): the result is that of the input
-// without them, and the mask gives each copy its original's value.
+// left out of everything, the prior fit too (@p fitRatios): the result is that of the input without
+// them. The other correspondences that another one stands for (@p standIn: with countLocationsOnce,
+// those at the locations of another) are left out of C but not of the fit. The mask gives each of
+// them the value of the one that stands for it.
 std::vector<int> usedCorrespondences(const std::vector<float>& ratios, bool haveRatios,
-                                     const std::vector<int>& first, const BEEMParams& params,
-                                     std::vector<float>& fitRatios, BEEMReport& report) {
+                                     const std::vector<int>& first, const std::vector<int>& standIn,
+                                     const BEEMParams& params, std::vector<float>& fitRatios,
+                                     BEEMReport& report) {
     std::vector<int> usedIndex;
     fitRatios.clear();
     for (size_t i = 0; i < first.size(); i++) {
@@ -263,7 +325,13 @@ std::vector<int> usedCorrespondences(const std::vector<float>& ratios, bool have
             report.duplicates++;
             continue;
         }
+        // Location twins are matches of their own (each orientation's descriptor matched): the prior's
+        // densities were learned from SIFT's matches with them, so the fit reads them too.
         if (haveRatios) fitRatios.push_back(ratios[i]);
+        if (standIn[i] != (int)i) {
+            report.sameLocation++;
+            continue;
+        }
         if (!haveRatios || ratios[i] <= params.ratioThreshold) usedIndex.push_back((int)i);
     }
     RNG orderRng((uint64)(int64)params.randomSeed ^ 0x9e3779b97f4a7c15ULL);
@@ -286,7 +354,7 @@ struct Lap {
 /** The prior, the search and the final refit on C (@p corr, @p usedIndex into the input of @p n
     correspondences). Without @p havePrior (no ratios), every P_in is equal. */
 Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const std::vector<int>& usedIndex,
-             const std::vector<int>& first, const std::vector<float>& ratios,
+             const std::vector<int>& standIn, const std::vector<float>& ratios,
              const std::vector<float>& fitRatios, bool havePrior, bool pointSamples, const BEEMParams& params,
              Lap& lap, OutputArray mask, BEEMReport& report) {
     report.sampleKind = pointSamples ? BEEMReport::SAMPLE_POINTS : BEEMReport::SAMPLE_2SIFT;
@@ -355,7 +423,7 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
     } else {
         report.priorTime = lap();
     }
-    report.inliers = writeMask(mask, first, usedIndex, inliers);
+    report.inliers = writeMask(mask, standIn, usedIndex, inliers);
     return F;
 }
 
@@ -402,9 +470,13 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
 
     // C with the four points of each correspondence; if any lacks its SIFT points (no orientation
     // or size), the whole call runs on point samples.
-    const std::vector<int> first = firstOfCopies(keypoints1, keypoints2);
+    const std::vector<int> atLocation = firstAtLocation(keypoints1, keypoints2);
+    const std::vector<int> first = firstOfCopies(keypoints1, keypoints2, atLocation);
+    const std::vector<int> standIn =
+        params.countLocationsOnce ? locationStandIns(first, atLocation, ratios) : first;
     std::vector<float> fitRatios;
-    const std::vector<int> usedIndex = usedCorrespondences(ratios, true, first, params, fitRatios, report);
+    const std::vector<int> usedIndex =
+        usedCorrespondences(ratios, true, first, standIn, params, fitRatios, report);
     Lap lap;
     bool pointSamples = false;
     for (int i : usedIndex) pointSamples |= !hasSiftPoints(keypoints1[i]) || !hasSiftPoints(keypoints2[i]);
@@ -420,7 +492,8 @@ Mat findFundamentalMatBEEM(const std::vector<KeyPoint>& keypoints1, const std::v
                                               params.pointOffset, corr);
     }
     report.pointsTime = lap();
-    return estimate(corr, usedIndex, first, ratios, fitRatios, true, pointSamples, params, lap, mask, report);
+    return estimate(corr, usedIndex, standIn, ratios, fitRatios, true, pointSamples, params, lap, mask,
+                    report);
 }
 
 Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratiosArray, OutputArray mask,
@@ -437,20 +510,23 @@ Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ra
     const std::vector<float> ratios = ratiosArray.empty() ? std::vector<float>() : readRatios(ratiosArray, n);
     checkParams(params);
 
-    // Points carry no size or angle to tell a copy from a match at the same place: every one counts.
+    // Points carry no size or angle to tell a copy from a match at the same place: none is a copy,
+    // and with countLocationsOnce all of those at two places count once (BEEMReport::sameLocation).
     std::vector<int> first(n);
     for (size_t i = 0; i < n; i++) first[i] = (int)i;
+    const std::vector<int> standIn =
+        params.countLocationsOnce ? locationStandIns(first, firstAtLocation(p1, p2), ratios) : first;
     std::vector<float> fitRatios;
     const std::vector<int> usedIndex =
-        usedCorrespondences(ratios, !ratiosArray.empty(), first, params, fitRatios, report);
+        usedCorrespondences(ratios, !ratiosArray.empty(), first, standIn, params, fitRatios, report);
     Lap lap;
     std::vector<beem::detail::SiftCorrespondence>& corr = beem::detail::callWorkspace().correspondences;
     corr.clear();
     corr.reserve(usedIndex.size());
     for (int i : usedIndex) corr.push_back(makePointCorrespondence(p1[i], p2[i], params.threshold));
     report.pointsTime = lap();
-    return estimate(corr, usedIndex, first, ratios, fitRatios, !ratiosArray.empty(), true, params, lap, mask,
-                    report);
+    return estimate(corr, usedIndex, standIn, ratios, fitRatios, !ratiosArray.empty(), true, params, lap,
+                    mask, report);
 }
 
 Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios, OutputArray mask,

@@ -506,5 +506,24 @@ TwoViewCase makeSyntheticScene(const SyntheticSceneParams& params) {
     return SceneGenerator(params).generate();
 }
 
+void addLocationTwins(TwoViewCase& c, double share, uint64 seed) {
+    CV_Assert(share >= 0 && share <= 1);
+    CV_Assert(c.keypoints1.size() == c.ratios.size() && c.keypoints2.size() == c.ratios.size());
+    CV_Assert(c.labels.empty() || c.labels.size() == c.ratios.size());
+    RNG rng(seed ^ 0x5bd1e995u);
+    const size_t n = c.ratios.size();
+    for (size_t i = 0; i < n; i++) {
+        if (!(rng.uniform(0.0, 1.0) < share)) continue;
+        KeyPoint a = c.keypoints1[i], b = c.keypoints2[i];
+        const float turn = (float)rng.uniform(40.0, 320.0);
+        a.angle = std::fmod(a.angle + turn, 360.f);
+        b.angle = std::fmod(b.angle + turn, 360.f);
+        c.keypoints1.push_back(a);
+        c.keypoints2.push_back(b);
+        if (!c.labels.empty()) c.labels.push_back(c.labels[i]);
+        c.ratios.push_back((float)std::min(0.999, c.ratios[i] * rng.uniform(0.9, 1.1)));
+    }
+}
+
 }  // namespace beem
 }  // namespace cv

@@ -281,6 +281,27 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
        on at most 64 candidates, which bounds the cost on random matches at large N. false gives the paper's
        local exploration (with wholeSmallBestFit false). Default true. */
     CV_PROP_RW bool planeAndParallax;
+    /** @brief Counts the correspondences at the same two keypoint locations once.
+
+        SIFT gives a keypoint one copy per dominant orientation of its neighbourhood (another angle,
+        the same location and size), and when two such keypoints correspond, their copies match each
+        other too: right matches and wrong ones alike, since a wrong match joins two places that look
+        alike, and so do their other orientations. On the prior's real training pairs 9-14% of the
+        usable matches are such twins, on the chessboard rig's pairs 8-21%, as many among the wrong
+        matches as among the right ones; the prior's unrelated pairs, from which P_om is learned, have
+        1.7%. A twin of a sample's match supports the sample's model wherever the match does, so
+        with twins a chance model's support grows past what P_om expects of it, and P_q trusts it.
+        With this on, the search sees one correspondence per location pair, the one of smallest
+        ratio, and the mask gives the others its value (BEEMReport::sameLocation); the prior fit
+        reads them all, as the prior's densities were learned from SIFT's matches, twins included.
+        Without twins nothing changes. A change to the paper's C. Chosen on training data: on the search's
+        training sets with twins added at the real pairs' share (`beem_search_training --scale=12
+        --twins=0.12`, beem::addLocationTwins; search seeds 0, 7000, 13000 and 29000) 18019 of
+        18240 successes and 108 samples a search on average, against 17646 and 295 without the rule
+        (18026 and 96 without twins); the one of smallest ratio rather than the first stands for its
+        location: 18019 against 17991. false gives the paper's rule: every correspondence counts.
+        Default true. */
+    CV_PROP_RW bool countLocationsOnce;
 
     /** @brief The detector of the keypoints and descriptors (a beem::PriorDetector:
         beem::DETECTOR_SIFT, DETECTOR_ORB or DETECTOR_AKAZE), whose shipped priors are used where
@@ -379,6 +400,13 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         The result is that of the input without them, and the mask gives each copy the value of the
         correspondence it copies. */
     CV_PROP_RW int duplicates;
+    /** @brief Correspondences left out because another one at the same two locations stands for them
+        (BEEMParams::countLocationsOnce): keypoints with another size or angle, or, in the points-only
+        overload, the same points.
+
+        The mask gives each the value of the one that stands for it. 0 with countLocationsOnce
+        false. */
+    CV_PROP_RW int sameLocation;
 };
 
 /** @brief Estimates the fundamental matrix from SIFT correspondences with BEEM.
@@ -403,7 +431,9 @@ The method of Goshen and Shimshoni @cite Goshen2008BEEM, with the changes that B
 Bad input (sizes that differ, ratios outside [0, 1] or NaN, non-finite coordinates, sizes or angles,
 negative size, an invalid BEEMParams field) throws cv::Exception naming the argument.
 Correspondences that repeat an earlier one (the same keypoints in both images) are left out, and
-the mask gives them their original's value (BEEMReport::duplicates). Every case, with what it gets:
+the mask gives them their original's value (BEEMReport::duplicates); so are, by default, all but
+one of those at the same two locations with other sizes or angles (BEEMParams::countLocationsOnce,
+BEEMReport::sameLocation). Every case, with what it gets:
 @ref beem_bad_input. The function is reentrant: calls from several threads at once give the results
 of the same calls one after another. Each calling thread keeps its two largest buffers (the four
 points of every usable correspondence and their single-precision copy, 156 bytes a correspondence:

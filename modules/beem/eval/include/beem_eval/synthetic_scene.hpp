@@ -52,6 +52,19 @@ Labels and the true F are filled in.
 */
 TwoViewCase makeSyntheticScene(const SyntheticSceneParams& params);
 
+/** @brief Appends location twins to @p c: for each correspondence, with probability @p share, a
+second one at the same two keypoint locations and sizes, both angles turned by the same amount
+(uniform in [40, 320) degrees), with the first one's label and its ratio times a uniform factor in
+[0.9, 1.1) (below 1).
+
+SIFT gives a keypoint one copy per dominant orientation of its neighbourhood, and when two such
+keypoints correspond, their copies match each other too: right matches and wrong ones alike (a
+wrong match joins two places that look alike, and so do their other orientations). On the prior's
+real training pairs (modules/beem/doc/priors.md) 9-14% of the usable matches are such twins (0% on
+aero1/aero3); the scenes of makeSyntheticScene have none. Deterministic for a fixed @p seed.
+*/
+void addLocationTwins(TwoViewCase& c, double share, uint64 seed);
+
 }  // namespace beem
 }  // namespace cv
 
