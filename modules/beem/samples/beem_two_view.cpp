@@ -64,12 +64,13 @@ int main(int argc, char** argv) {
     } else {
         std::cout << "F =\n" << F << "\n";
         std::printf(
-            "  %d inliers of %d used matches (ratio <= %.2f); %d samples: %d global, %d local, %d "
+            "  %d inliers (the mask); searched %d matches (ratio <= %.2f), one per location pair (%d "
+            "location twins and %d copies left out); %d samples: %d global, %d local, %d "
             "exploitations;"
             " alpha-hat %.3f, P_q %.3f\n",
-            report.inliers, report.usedCorrespondences, params.ratioThreshold, report.iterations,
-            report.globalExplorations, report.localExplorations, report.exploitations,
-            report.estimatedInlierRate, report.modelQuality);
+            report.inliers, report.usedCorrespondences, params.ratioThreshold, report.sameLocation,
+            report.duplicates, report.iterations, report.globalExplorations, report.localExplorations,
+            report.exploitations, report.estimatedInlierRate, report.modelQuality);
     }
     std::printf(
         "  time (ms, median of %d): %.3f in all; prior %.3f, points %.3f, search %.3f, refit %.3f\n"

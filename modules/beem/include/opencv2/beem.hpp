@@ -517,7 +517,10 @@ BEEMParams::pointOffset is not used.
         fewer than seven usable correspondences or no model with support above chance.
 
 Points of different counts or of another layout or depth, ratios of another length, and non-finite
-coordinates or ratios throw cv::Exception naming the argument.
+coordinates or ratios throw cv::Exception naming the argument. Correspondences of the same two
+points (keypoint twins, or copies: points cannot tell them apart) count once, the one of smallest
+ratio, and the mask gives the others its value (BEEMParams::countLocationsOnce,
+BEEMReport::sameLocation).
 */
 CV_EXPORTS_W Mat findFundamentalMatBEEM(InputArray points1, InputArray points2, InputArray ratios,
                                         OutputArray mask = noArray(),
