@@ -272,10 +272,9 @@ std::vector<float> readRatios(InputArray ratios, size_t n) {
     return v;
 }
 
-// The mask over all N, where a copy gets the value of the correspondence it copies; returns its
-// non-zero entries (BEEMReport::inliers).
-// Every correspondence gets the value of the one that stands for it (@p standIn: itself, or one
-// that stands for itself).
+// The mask over all N, where every correspondence gets the value of the one that stands for it
+// (@p standIn: itself, or one that stands for itself; a copy's original, or with countLocationsOnce
+// its location's match); returns its non-zero entries (BEEMReport::inliers).
 int writeMask(OutputArray mask, const std::vector<int>& standIn, const std::vector<int>& usedIndex,
               const std::vector<int>& inliers) {
     const int n = (int)standIn.size();
