@@ -32,6 +32,9 @@
 // off: with --scale=12 and T = 0.12, 4506 of 4560 successes and 107 samples a search with the rule,
 // 4417 and 272 without it (the chance supports of twinned wrong matches reach P_q near 1, and local
 // exploration around them runs for hundreds of samples), 4511 and 94 without twins.
+// --two-planes=0 turns BEEMParams::completeTwoPlanes off: with --scale=12 and search seeds 0, 7000,
+// 13000 and 29000, 18026 of 18240 successes against 18086 with it (repeated structure 1822 against
+// 1879 of 1920).
 // --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
 // directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
 // per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
         "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
         "{whole | -1 | BEEMParams::wholeSmallBestFit (0 or 1; -1: its default)}"
         "{parallax | -1 | BEEMParams::planeAndParallax (0 or 1; -1: its default)}"
+        "{two-planes | -1 | BEEMParams::completeTwoPlanes (0 or 1; -1: its default)}"
         "{twins | 0 | share of the correspondences given a location twin (beem::addLocationTwins)}"
         "{locations | -1 | BEEMParams::countLocationsOnce (0 or 1; -1: its default)}"
         "{search-seed | 0 | added to each BEEMParams::randomSeed}"
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
     const double limit = parser.get<double>("limit"), unrelated = parser.get<double>("unrelated");
     const int whole = parser.get<int>("whole");
     const int parallax = parser.get<int>("parallax");
+    const int twoPlanes = parser.get<int>("two-planes");
     const int searchSeed = parser.get<int>("search-seed");
     const double twins = parser.get<double>("twins");
     const int locations = parser.get<int>("locations");
@@ -129,6 +134,7 @@ int main(int argc, char** argv) {
         if (unrelated >= 0) p.unrelatedInlierRate = unrelated;
         if (whole >= 0) p.wholeSmallBestFit = whole != 0;
         if (parallax >= 0) p.planeAndParallax = parallax != 0;
+        if (twoPlanes >= 0) p.completeTwoPlanes = twoPlanes != 0;
         if (locations >= 0) p.countLocationsOnce = locations != 0;
         return p;
     };

@@ -760,6 +760,62 @@ TEST(BEEM_Estimator, small_planar_supports_are_completed_off_the_plane) {
     EXPECT_LT(solvedWithout, solved) << "the completion solves no scene that the search without it does not";
 }
 
+TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
+    // Repeated texture: wrong matches that join points of the plane to copies of their matches one
+    // period away lie on a second homography, and with the plane's right matches they make one F.
+    // Such an S_best is not degenerate and reaches P_q = 1, and the global samples that confirm it
+    // rarely reveal the true F's larger support (the inliers off the plane).
+    // BEEMParams::completeTwoPlanes completes it off the first plane before it is confirmed. Over
+    // repeated-structure scenes, the searches with it must succeed more often than without, and
+    // every model must be valid. Without a plane (general scenes) it must change nothing: a plane
+    // must hold half of S_best for the test to run.
+    int scenes = 0, solved = 0, solvedWithout = 0;
+    for (int s = 1; s <= 120; s++) {
+        const double f = (s - 1) / 119.0, g = ((7 * (s - 1)) % 120) / 119.0;
+        TwoViewCase c;
+        try {
+            c = usableSubset(syntheticScene(SCENE_REPEATED_STRUCTURE, 0.1 + 0.1 * f, 0.5 + 0.17 * g, 300, s));
+        } catch (const cv::Exception&) {  // no room for the repeated-structure outliers
+            continue;
+        }
+        scenes++;
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s - 1;
+        without.completeTwoPlanes = false;
+        Mat mask, withoutMask;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+        const Mat withoutF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without);
+        if (!F.empty()) {
+            expectValidBeemModel(c, F, mask, params.threshold);
+        }
+        solved += !F.empty() && isSuccess(c, mask);
+        solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
+    }
+    std::printf("two-plane supports: %d of %d repeated-structure scenes solved, %d without the completion\n",
+                solved, scenes, solvedWithout);
+    EXPECT_GE(scenes, 100);
+    EXPECT_GT(solved, solvedWithout) << "the completion solves no scene more than the search without it";
+
+    for (int s = 1; s <= 20; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1 + 0.01 * s, 0.0, 300, s));
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s - 1;
+        without.completeTwoPlanes = false;
+        Mat mask, withoutMask;
+        BEEMReport report, withoutReport;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+        const Mat withoutF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without, withoutReport);
+        ASSERT_EQ(F.empty(), withoutF.empty()) << "general scene, seed " << s;
+        EXPECT_EQ(withoutReport.iterations, report.iterations) << "general scene, seed " << s;
+        if (!F.empty()) {
+            EXPECT_EQ(0, cvtest::norm(F, withoutF, NORM_INF)) << "general scene, seed " << s;
+        }
+        EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << "general scene, seed " << s;
+    }
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 TEST(BEEM_API, bad_input_throws_naming_the_argument) {

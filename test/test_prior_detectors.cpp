@@ -346,8 +346,10 @@ TEST(BEEM_PriorDetectors, chessboard_rig_with_binary_features) {
             const std::string name =
                 format("chessboard rig, %s, %s prior, %zu pairs (%s)", priorDetectorName(features).c_str(),
                        priorDetectorName(prior).c_str(), usable.size(), usableSummary(usable).c_str());
-            for (size_t k = 0; k < usable.size(); k++)
+            for (size_t k = 0; k < usable.size(); k++) {
+                saveCaseIfRequested(name, (int)k, usable[k]);
                 runAllMethods(name, usable[k], (int)k, rates[k], prior);
+            }
         }
     }
 }

@@ -204,6 +204,10 @@ Model BEEMSearch::run(BEEMReport& report) {
     const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
     const bool parallax = !pointSamples_ && params_.planeAndParallax;
     int parallaxVersion = -1;  // the S_best last completed off its plane (counted by its updates)
+    // The assessed S_best looks like two planes, and is completed off the first before it is
+    // confirmed (BEEMParams::completeTwoPlanes).
+    const bool completeTwoPlanes = parallax && params_.completeTwoPlanes;
+    bool twoPlanes = false;
 
     while (report.iterations < params_.maxIterations) {
         // Model quality estimation chooses the state: local exploration with probability P_q;
@@ -318,9 +322,13 @@ Model BEEMSearch::run(BEEMReport& report) {
         // members off the plane and C \ S_best in decreasing P_in (plane_parallax.hpp;
         // BEEMParams::planeAndParallax). Screened and exploited as the whole fit is. Once S_best has
         // been assessed degenerate, or when it is smaller than N_F from sample kWholeFitAfter on
-        // (where P_q may never reach 1 and the assessment never come).
-        if (local && parallax && parallaxVersion != bestVersion &&
-            (assessedDegenerate || smallAfterWholeFits()) && (int)best.support.size() < kParallaxSupport) {
+        // (where P_q may never reach 1 and the assessment never come); and, whatever its size, once
+        // an S_best being confirmed looks like two planes (BEEMParams::completeTwoPlanes: the
+        // confirmation waits for it).
+        const bool smallCompletion = local && (assessedDegenerate || smallAfterWholeFits()) &&
+                                     (int)best.support.size() < kParallaxSupport;
+        const bool confirmingCompletion = confirming && twoPlanes && assessedVersion == bestVersion;
+        if (parallax && parallaxVersion != bestVersion && (smallCompletion || confirmingCompletion)) {
             parallaxVersion = bestVersion;
             // C \ S_best of the current S_best, which this sample's exploitation may have updated.
             prepareLocal(best);
@@ -364,8 +372,16 @@ Model BEEMSearch::run(BEEMReport& report) {
             if (assessedVersion != bestVersion) {
                 shape = degeneracy_.assess(best.support);
                 assessedVersion = bestVersion;
+                // Members off the plane that no chance model could have (P_om = 1 for their count)
+                // pin F down themselves, as they keep a planar S_best from being degenerate.
+                const int offPlane = (int)((1 - shape.planarFraction) * (double)best.support.size());
+                twoPlanes = completeTwoPlanes &&
+                            shape.secondPlaneFraction >= SupportDegeneracy::kTwoPlaneShare &&
+                            supportPom(offPlane) < 1.0;
             }
-            if (!shape.degenerate && report.globalExplorations >= weightedBound(best.support)) {
+            const bool completionPending = twoPlanes && parallaxVersion != bestVersion;
+            if (!shape.degenerate && !completionPending &&
+                report.globalExplorations >= weightedBound(best.support)) {
                 report.stopReason = BEEMReport::STOP_NOT_DEGENERATE;
                 break;
             }

@@ -33,6 +33,7 @@ BEEMParams::BEEMParams()
       qualityFromGlobalSamples(true),
       wholeSmallBestFit(true),
       planeAndParallax(true),
+      completeTwoPlanes(true),
       countLocationsOnce(true),
       detector(beem::DETECTOR_SIFT) {}
 

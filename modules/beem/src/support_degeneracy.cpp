@@ -202,6 +202,7 @@ std::vector<int> firstMembers(const std::vector<int>& support, size_t count) {
 
 constexpr double SupportDegeneracy::kDegenerateShare;
 constexpr double SupportDegeneracy::kRegionSpread;
+constexpr double SupportDegeneracy::kTwoPlaneShare;
 const int SupportDegeneracy::kMinOffPlane;
 const int SupportDegeneracy::kSubset;
 
@@ -231,8 +232,9 @@ double SupportDegeneracy::regionRadius(const std::vector<int>& members) const {
     return std::sqrt(kthSmallest(d2, q));
 }
 
-double SupportDegeneracy::planarFraction(const std::vector<int>& members) const {
+double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::vector<int>* off) const {
     const int m = (int)members.size();
+    if (off) off->clear();
     if (m < 5) return 1.0;  // four points always lie on a homography
     const NormalizedCentres p = normalizedCentres(corr_, members);
     const double thr = 2 * threshold_ * p.scale2;
@@ -244,6 +246,7 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
     RNG rng(0x48u + (uint64)m);
     std::vector<int> inliers;
     size_t best = 0;
+    HomographyTest plane;  // the best homography's test, for the members off it
     for (int s = 0; s < samples && best < enough; s++) {
         int idx[4];
         drawFourDistinct(rng, m, idx);
@@ -253,12 +256,20 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members) const 
         const size_t count = homographyInlierCount(p, test);
         if (count <= best) continue;
         best = count;
+        plane = test;
         // A four-point homography carries the noise of its points; the fit on all its inliers
         // holds the plane's other members as well.
         homographyInliers(p, test, inliers);
-        if (homographyFromMany(p, inliers, h))
-            best = std::max(best, homographyInlierCount(p, homographyTest(h, thr2)));
+        if (homographyFromMany(p, inliers, h)) {
+            const HomographyTest refitted = homographyTest(h, thr2);
+            const size_t held = homographyInlierCount(p, refitted);
+            if (held >= best) plane = refitted;
+            best = std::max(best, held);
+        }
     }
+    if (off && best > 0)
+        for (int j = 0; j < m; j++)
+            if (!plane(p.x1[j], p.y1[j], p.x2[j], p.y2[j])) off->push_back(members[j]);
     const double onALine = collinearFraction(p, 2 * threshold_ * p.scale1, thr, kDegenerateShare, rng);
     return std::max((double)best / m, onALine);
 }
@@ -269,11 +280,15 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     if (assessed_ && support == lastSupport_) return lastShape_;
     SupportShape shape;
     const std::vector<int> members = firstMembers(support, kSubset);
-    shape.planarFraction = planarFraction(members);
+    std::vector<int> off;
+    shape.planarFraction = planarFraction(members, &off);
     shape.spread = allRadius_ > 0 ? regionRadius(members) / allRadius_ : 1.0;
     const double offPlane = (1 - shape.planarFraction) * (double)support.size();
     const bool planar = shape.planarFraction >= kDegenerateShare && !(pom_ && pom_((int)offPlane) >= 1.0);
     shape.degenerate = planar || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
+    // The members off a plane that holds half of S_best or more: on a second plane?
+    if (!shape.degenerate && shape.planarFraction >= kTwoPlaneShare && off.size() >= 5)
+        shape.secondPlaneFraction = planarFraction(off, nullptr);
     assessed_ = true;
     lastSupport_ = support;
     lastShape_ = shape;

@@ -17,6 +17,9 @@ struct SupportShape {
     double spread = 1;          // their spread over that of all of C (see SupportDegeneracy)
     bool degenerate = false;    // planar (see SupportDegeneracy), fewer than kMinOffPlane members off
                                 // the plane, or spread < kRegionSpread
+    // When S_best is not degenerate and a plane holds kTwoPlaneShare of it or more: the largest share
+    // of its members off that plane that a second homography explains (0 otherwise)
+    double secondPlaneFraction = 0;
 };
 
 /** Evidence about S_best that decides whether the final sweep of local exploration (Section VI: a
@@ -64,6 +67,13 @@ public:
         13000, 29000) and took 3-9% off the time at 40-70% inliers, N = 300-1000 (in-process A/B),
         where the tests were a fifth of a call. */
     static const int kSubset = 128;
+    /** The share of S_best a plane must hold, and a second one of the members off it, for S_best to
+        look like two planes (SupportShape::secondPlaneFraction; BEEMParams::completeTwoPlanes).
+        Half: any four points lie on a homography, so at 0.4 every S_best with ten members off its
+        plane or fewer would look like two planes, the right one of a low-rate dominant-plane scene
+        too. On the search's training sets (four search seeds) 0.4 gave 18092 of 18240 successes,
+        0.5 18086 and 0.7 18072, against 18026 without the rule. */
+    static constexpr double kTwoPlaneShare = 0.5;
 
     /** @p pom: P_om of a support of the given size (none: the share alone decides). */
     SupportDegeneracy(const std::vector<SiftCorrespondence>& corr, double threshold,
@@ -71,7 +81,8 @@ public:
     SupportShape assess(const std::vector<int>& support) const;
 
 private:
-    double planarFraction(const std::vector<int>& members) const;
+    // The planar share of the members; with @p off, the members the best homography does not hold.
+    double planarFraction(const std::vector<int>& members, std::vector<int>* off) const;
     // The radius around the coordinate-wise median of view 1 that holds kDegenerateShare of them.
     double regionRadius(const std::vector<int>& members) const;
 

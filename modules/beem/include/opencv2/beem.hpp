@@ -281,6 +281,30 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
        on at most 64 candidates, which bounds the cost on random matches at large N. false gives the paper's
        local exploration (with wholeSmallBestFit false). Default true. */
     CV_PROP_RW bool planeAndParallax;
+    /** @brief Completes an S_best that looks like two planes off the first (as planeAndParallax does
+        for a small one) before confirming it.
+
+        Wrong matches on a plane's repeated texture join a point to a copy of its match one period
+        away: they lie on a second homography, and with the plane's right matches they make one
+        F (its epipole where the lines joining each match to its copy meet). Such an S_best reaches
+        P_q = 1 and is not degenerate, and the global samples that confirm it rarely draw a pair of
+        right matches whose 2-SIFT model reveals the larger true support. With this on, an S_best
+        that is not degenerate, of which a plane holds half or more and a second homography half
+        or more of the members off that plane (at most eight members off it always do: four
+        points lie on a homography), these fewer than a support no chance model has (P_om < 1 for
+        their count), is completed off the first plane once before it is confirmed:
+        the e' on which the lines of most correspondences off the plane meet, among its members off
+        the plane and then C \ S_best by P_in, exploited when its model has more support than S_best.
+        A change to Algorithm 1; only in 2-SIFT searches and with planeAndParallax. Chosen on
+        training data (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000):
+        18086 of 18240 successes against 18026 (repeated structure 1879 of 1920 against 1822, none
+        lower), with location twins (`--twins=0.12`) 18068 against 18019. A variant without the
+        second-plane test (a plane of half of S_best, and fewer members off it than P_om = 1 needs)
+        reached 18096, at 1.5 times the time or more of the benchmark's N = 300, 10% inlier,
+        dominant-plane cell, where this rule leaves the time as it was (in-process A/B); see
+        @ref beem_method for its effect on the test sets. false gives confirmation by global samples
+        alone. Default true. */
+    CV_PROP_RW bool completeTwoPlanes;
     /** @brief Counts the correspondences at the same two keypoint locations once.
 
         SIFT gives a keypoint one copy per dominant orientation of its neighbourhood (another angle,
