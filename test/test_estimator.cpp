@@ -770,8 +770,8 @@ TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     // every model must be valid. Without a plane (general scenes) it must change nothing: a plane
     // must hold half of S_best for the test to run.
     int scenes = 0, solved = 0, solvedWithout = 0;
-    for (int s = 1; s <= 120; s++) {
-        const double f = (s - 1) / 119.0, g = ((7 * (s - 1)) % 120) / 119.0;
+    for (int s = 1; s <= 240; s++) {
+        const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
         TwoViewCase c;
         try {
             c = usableSubset(syntheticScene(SCENE_REPEATED_STRUCTURE, 0.1 + 0.1 * f, 0.5 + 0.17 * g, 300, s));
@@ -794,7 +794,7 @@ TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     }
     std::printf("two-plane supports: %d of %d repeated-structure scenes solved, %d without the completion\n",
                 solved, scenes, solvedWithout);
-    EXPECT_GE(scenes, 100);
+    EXPECT_GE(scenes, 200);
     EXPECT_GT(solved, solvedWithout) << "the completion solves no scene more than the search without it";
 
     for (int s = 1; s <= 20; s++) {

@@ -246,7 +246,7 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
     RNG rng(0x48u + (uint64)m);
     std::vector<int> inliers;
     size_t best = 0;
-    HomographyTest plane;  // the best homography's test, for the members off it
+    HomographyTest plane{};  // the best homography's test, for the members off it
     for (int s = 0; s < samples && best < enough; s++) {
         int idx[4];
         drawFourDistinct(rng, m, idx);

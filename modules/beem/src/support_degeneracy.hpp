@@ -17,8 +17,10 @@ struct SupportShape {
     double spread = 1;          // their spread over that of all of C (see SupportDegeneracy)
     bool degenerate = false;    // planar (see SupportDegeneracy), fewer than kMinOffPlane members off
                                 // the plane, or spread < kRegionSpread
-    // When S_best is not degenerate and a plane holds kTwoPlaneShare of it or more: the largest share
-    // of its members off that plane that a second homography explains (0 otherwise)
+    // When S_best is not degenerate and planarFraction is kTwoPlaneShare or more: planarFraction of
+    // the members off the best homography (a second homography, or a line; 0 otherwise). Both are
+    // sampled for kDegenerateShare (ten samples): a four-point sample of a plane of half of the
+    // members comes in about half of the assessments, of one of 70% in 94%.
     double secondPlaneFraction = 0;
 };
 

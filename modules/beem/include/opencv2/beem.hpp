@@ -292,10 +292,12 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         that is not degenerate, of which a plane holds half or more and a second homography half
         or more of the members off that plane (at most eight members off it always do: four
         points lie on a homography), these fewer than a support no chance model has (P_om < 1 for
-        their count), is completed off the first plane once before it is confirmed:
-        the e' on which the lines of most correspondences off the plane meet, among its members off
-        the plane and then C \ S_best by P_in, exploited when its model has more support than S_best.
-        A change to Algorithm 1; only in 2-SIFT searches and with planeAndParallax. Chosen on
+        their count), is completed off its plane once before it is confirmed, as planeAndParallax
+        completes a small one (the homography that holds most of S_best, and the e' on which the
+        lines of most correspondences off it meet, among its members off the plane and then
+        C \ S_best by P_in), and the completion is exploited when its model has more support than
+        S_best. A change to Algorithm 1; only in 2-SIFT searches, with planeAndParallax and
+        sweepIfDegenerate. Chosen on
         training data (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000):
         18086 of 18240 successes against 18026 (repeated structure 1879 of 1920 against 1822, none
         lower), with location twins (`--twins=0.12`) 18068 against 18019. A variant without the
