@@ -286,9 +286,17 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     const double offPlane = (1 - shape.planarFraction) * (double)support.size();
     const bool planar = shape.planarFraction >= kDegenerateShare && !(pom_ && pom_((int)offPlane) >= 1.0);
     shape.degenerate = planar || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
-    // The members off a plane that holds half of S_best or more: on a second plane?
-    if (!shape.degenerate && shape.planarFraction >= kTwoPlaneShare && off.size() >= 5)
-        shape.secondPlaneFraction = planarFraction(off, nullptr);
+    // The members off a plane that holds half of S_best or more: on a second plane of five of them
+    // or more? Any four lie on a homography, and at eight members off the plane half of them always
+    // did: at the benchmark's N = 300, 10% inlier, dominant-plane cell, whose right S_best has
+    // 8-9 members off the plane at random depths, that cost 10% more instructions a call on the
+    // benchmark's scenes and 18% on seeds 300000-300049; with five, 0% and 12% (6 of those 50
+    // calls have five of the nine on a homography). The training sets gave 18086 successes both
+    // ways.
+    if (!shape.degenerate && shape.planarFraction >= kTwoPlaneShare && off.size() >= 5) {
+        const double second = planarFraction(off, nullptr);
+        if (second * (double)off.size() >= 5 - 1e-9) shape.secondPlaneFraction = second;
+    }
     assessed_ = true;
     lastSupport_ = support;
     lastShape_ = shape;

@@ -18,9 +18,10 @@ struct SupportShape {
     bool degenerate = false;    // planar (see SupportDegeneracy), fewer than kMinOffPlane members off
                                 // the plane, or spread < kRegionSpread
     // When S_best is not degenerate and planarFraction is kTwoPlaneShare or more: planarFraction of
-    // the members off the best homography (a second homography, or a line; 0 otherwise). Both are
-    // sampled for kDegenerateShare (ten samples): a four-point sample of a plane of half of the
-    // members comes in about half of the assessments, of one of 70% in 94%.
+    // the members off the best homography (a second homography, or a line), where it holds five of
+    // them or more (0 otherwise). Both are sampled for kDegenerateShare (ten samples): a four-point
+    // sample of a plane of half of the members comes in about half of the assessments, of one of
+    // 70% in 94%.
     double secondPlaneFraction = 0;
 };
 

@@ -290,20 +290,20 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         P_q = 1 and is not degenerate, and the global samples that confirm it rarely draw a pair of
         right matches whose 2-SIFT model reveals the larger true support. With this on, an S_best
         that is not degenerate, of which a plane holds half or more and a second homography half
-        or more of the members off that plane (at most eight members off it always do: four
-        points lie on a homography), these fewer than a support no chance model has (P_om < 1 for
-        their count), is completed off its plane once before it is confirmed, as planeAndParallax
-        completes a small one (the homography that holds most of S_best, and the e' on which the
-        lines of most correspondences off it meet, among its members off the plane and then
-        C \ S_best by P_in), and the completion is exploited when its model has more support than
-        S_best. A change to Algorithm 1; only in 2-SIFT searches, with planeAndParallax and
-        sweepIfDegenerate. Chosen on
-        training data (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000):
+        or more of the members off that plane and at least five of them (any four lie on a
+        homography), these fewer than a support no chance model has (P_om < 1 for their count),
+        is completed off its plane once before it is confirmed, as planeAndParallax completes a
+        small one (the homography that holds most of S_best, and the e' on which the lines of most
+        correspondences off it meet, among its members off the plane and then C \ S_best by P_in),
+        and the completion is exploited when its model has more support than S_best. A change to
+        Algorithm 1; only in 2-SIFT searches, with planeAndParallax and sweepIfDegenerate. Chosen
+        on training data (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000):
         18086 of 18240 successes against 18026 (repeated structure 1879 of 1920 against 1822, none
         lower), with location twins (`--twins=0.12`) 18068 against 18019. A variant without the
         second-plane test (a plane of half of S_best, and fewer members off it than P_om = 1 needs)
         reached 18096, at 1.5 times the time or more of the benchmark's N = 300, 10% inlier,
-        dominant-plane cell, where this rule leaves the time as it was (in-process A/B); see
+        dominant-plane cell, where this rule adds no instructions on the benchmark's scenes (12% on
+        other scenes of that cell, seeds 300000-300049); see
         @ref beem_method for its effect on the test sets. false gives confirmation by global samples
         alone. Default true. */
     CV_PROP_RW bool completeTwoPlanes;
