@@ -302,8 +302,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         lower), with location twins (`--twins=0.12`) 18068 against 18019. A variant without the
         second-plane test (a plane of half of S_best, and fewer members off it than P_om = 1 needs)
         reached 18096, at 1.5 times the time or more of the benchmark's N = 300, 10% inlier,
-        dominant-plane cell, where this rule adds no instructions on the benchmark's scenes (12% on
-        other scenes of that cell, seeds 300000-300049); see
+        dominant-plane cell, where this rule's completion adds no instructions on the benchmark's
+        scenes (12% on other scenes of that cell, seeds 300000-300049). The second-plane test
+        itself adds 1-3% to a call at N = 300 with a dominant plane, at most 1.5% elsewhere; see
         @ref beem_method for its effect on the test sets. false gives confirmation by global samples
         alone. Default true. */
     CV_PROP_RW bool completeTwoPlanes;
