@@ -372,12 +372,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             if (assessedVersion != bestVersion) {
                 shape = degeneracy_.assess(best.support);
                 assessedVersion = bestVersion;
-                // Members off the plane that no chance model could have (P_om = 1 for their count)
-                // pin F down themselves, as they keep a planar S_best from being degenerate.
-                const int offPlane = (int)((1 - shape.planarFraction) * (double)best.support.size());
-                twoPlanes = completeTwoPlanes &&
-                            shape.secondPlaneFraction >= SupportDegeneracy::kTwoPlaneShare &&
-                            supportPom(offPlane) < 1.0;
+                twoPlanes = completeTwoPlanes && shape.twoPlanes;
             }
             const bool completionPending = twoPlanes && parallaxVersion != bestVersion;
             if (!shape.degenerate && !completionPending &&

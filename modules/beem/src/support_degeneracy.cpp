@@ -293,9 +293,12 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     // benchmark's scenes and 18% on seeds 300000-300049; with five, 0% and 12% (6 of those 50
     // calls have five of the nine on a homography). The training sets gave 18086 successes both
     // ways.
+    // And, as for the planar rule, the members off the plane are no more than chance gives a wrong
+    // model (their P_om below 1): members that no chance model could have pin F down themselves.
     if (!shape.degenerate && shape.planarFraction >= kTwoPlaneShare && off.size() >= 5) {
         const double second = planarFraction(off, nullptr);
-        if (second * (double)off.size() >= 5 - 1e-9) shape.secondPlaneFraction = second;
+        shape.twoPlanes = second >= kTwoPlaneShare && second * (double)off.size() >= 5 - 1e-9 &&
+                          !(pom_ && pom_((int)offPlane) >= 1.0);
     }
     assessed_ = true;
     lastSupport_ = support;

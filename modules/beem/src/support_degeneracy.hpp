@@ -17,12 +17,13 @@ struct SupportShape {
     double spread = 1;          // their spread over that of all of C (see SupportDegeneracy)
     bool degenerate = false;    // planar (see SupportDegeneracy), fewer than kMinOffPlane members off
                                 // the plane, or spread < kRegionSpread
-    // When S_best is not degenerate and planarFraction is kTwoPlaneShare or more: planarFraction of
-    // the members off the best homography (a second homography, or a line), where it holds five of
-    // them or more (0 otherwise). Both are sampled for kDegenerateShare (ten samples): a four-point
+    // Not degenerate, but two planes with few members on the second: planarFraction is
+    // kTwoPlaneShare or more, that of the members off the best homography (a second homography, or a
+    // line) too and five of them or more, and those members are no more than chance gives (P_om < 1
+    // for their count). Both shares are sampled for kDegenerateShare (ten samples): a four-point
     // sample of a plane of half of the members comes in about half of the assessments, of one of
     // 70% in 94%.
-    double secondPlaneFraction = 0;
+    bool twoPlanes = false;
 };
 
 /** Evidence about S_best that decides whether the final sweep of local exploration (Section VI: a
@@ -71,7 +72,7 @@ public:
         where the tests were a fifth of a call. */
     static const int kSubset = 128;
     /** The share of S_best a plane must hold, and a second one of the members off it, for S_best to
-        look like two planes (SupportShape::secondPlaneFraction; BEEMParams::completeTwoPlanes).
+        look like two planes (SupportShape::twoPlanes; BEEMParams::completeTwoPlanes).
         Half: any four points lie on a homography, so at 0.4 every S_best with ten members off its
         plane or fewer would look like two planes, the right one of a low-rate dominant-plane scene
         too. On the search's training sets (four search seeds) 0.4 gave 18092 of 18240 successes,
