@@ -12,6 +12,7 @@
 #include "../src/fundamental_pencil.cpp"
 #include "../src/fundamental_plane_parallax.cpp"
 #include "../src/homography_solvers.cpp"
+#include "../src/null_space.cpp"
 #include "../src/plane_parallax.cpp"
 
 namespace opencv_test {

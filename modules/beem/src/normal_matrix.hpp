@@ -10,7 +10,6 @@
 #endif
 
 #include "point_normalization.hpp"
-#include "symmetric_eigenvalues.hpp"
 
 namespace cv {
 namespace beem {
@@ -140,43 +139,14 @@ inline Eigen::Matrix3d closestRank2(const Eigen::Matrix3d& F) {
     eigensolver. Inverse iteration with that shift converges in two steps, and on the tridiagonal
     form each step is O(9); the reflections then map the basis back. (Unshifted inverse iteration
     was tried and was slower: on noisy samples the next eigenvalue is too close to the smallest for
-    it to converge in a few steps.) */
-inline bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis) {
-    const Tridiagonal T(M);
-    const double scale = T.trace();
-    if (!(scale > 0 && std::isfinite(scale))) return false;
-    if (T.countBelow(1e-14 * scale) > dimension) return false;  // rounding leaves ~1e-16 of scale
-    const double sigma = T.smallestLowerBound(1e-3, scale) - 1e-15 * scale;
-    const Tridiagonal::Shifted shifted = T.factorShifted(sigma, 1e-300);
-    double x[9], y[9];
-    for (int i = 0; i < 9; i++) {  // a fixed, irregular start that no null space is orthogonal to
-        x[i] = 1.0 + 0.1 * i - 0.013 * i * i;
-        y[i] = (i % 2 ? -1.0 : 1.0) * (0.5 + 0.07 * i);
-    }
-    for (int iteration = 0; iteration < 2; iteration++) {
-        Tridiagonal::solve(shifted, x);
-        double nx = 0;
-        for (int i = 0; i < 9; i++) nx += x[i] * x[i];
-        nx = std::sqrt(nx);
-        if (!(nx > 0 && std::isfinite(nx))) return false;
-        const double invX = 1.0 / nx;
-        for (int i = 0; i < 9; i++) x[i] *= invX;
-        if (dimension == 2) {
-            Tridiagonal::solve(shifted, y);
-            double xy = 0, ny = 0;
-            for (int i = 0; i < 9; i++) xy += x[i] * y[i];
-            for (int i = 0; i < 9; i++) y[i] -= xy * x[i];
-            for (int i = 0; i < 9; i++) ny += y[i] * y[i];
-            ny = std::sqrt(ny);
-            if (!(ny > 0 && std::isfinite(ny))) return false;
-            const double invY = 1.0 / ny;
-            for (int i = 0; i < 9; i++) y[i] *= invY;
-        }
-    }
-    T.toOriginalBasis(x, basis[0]);
-    if (dimension == 2) T.toOriginalBasis(y, basis[1]);
-    return true;
-}
+    it to converge in a few steps.)
+    Defined once (null_space.cpp), not inline: inlined, the solvers that call it carried their own
+    unrolled copies (14-23 KB each), and a call that reached several of them fetched the same code
+    several times. Out of line the library's code is 521 KB instead of 563, and a call after the
+    caches were flushed misses 12-21% fewer instruction lines in a 512 KB cache (callgrind's
+    simulation, one call at N = 300 and 3000: 2285 -> 2008 and 3077 -> 2432), at the same
+    instruction count and with the same results. */
+bool nullSpace(const Matrix9d& M, int dimension, Vector9d* basis);
 
 /** The eight-point solution from the normal matrix @p M of pairs normalized by t1 and t2, with or
     without the rank-2 projection, in pixel coordinates and unit Frobenius norm. Returns 1, or 0
