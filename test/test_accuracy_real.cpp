@@ -119,15 +119,17 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 }
 
 // The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
-// no fewer runs than the best USAC flag's. Not met (BEEM 32 of 39, USAC_DEFAULT 33), hence disabled;
-// run it with --gtest_also_run_disabled_tests. Where the runs are lost (pairs counted from 0, seeds
-// 0-2; measured on 2026-12-24, with BEEMParams::countLocationsOnce):
+// no fewer runs than the best USAC flag's. The second half holds (BEEM 33 of 39, USAC_DEFAULT
+// 33), the first does not, hence disabled; run it with --gtest_also_run_disabled_tests. Where the
+// runs are lost (pairs counted from 0, seeds 0-2; measured on 2026-12-24, with
+// BEEMParams::countLocationsOnce; pair 7 on 2026-12-25, with BEEMParams::exploitUnlikelySupports):
 // - pair 2 (all three seeds, every method): its matches sit in one region and every method's F is
 //   72-93 px off on the board (the ground-truth F fits the matches worse than those: truncated
 //   Sampson cost 243 against 235). On pair 7 the USAC flags' F is 1.9 px off in every run, BEEM's
 //   on seed 1 only (0.31-0.34 px on seeds 0 and 2); there the 1.9 px model has more support and a
 //   lower truncated Sampson cost than the 0.31 px one. So 95% (37 runs) is out of reach of every
-//   method on this rig.
+//   method on this rig. With BEEMParams::exploitUnlikelySupports (chosen on the training sets,
+//   not on this rig) seed 1 is within 0.34 px as well.
 // - pair 8, which BEEM lost in all three runs (2.4-7.3 px) before countLocationsOnce, is now within
 //   0.3 px in each. Its extra members were wrong matches on the board's repeated squares, 70-80 px
 //   along the epipolar lines, and about 15% of every support were twins: matches repeated at the

@@ -816,6 +816,64 @@ TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     }
 }
 
+TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
+    // The global samples that confirm a small, non-degenerate S_best send a hypothesis to
+    // exploitation only when its raw 2-SIFT support beats the global state's largest one, which
+    // may come from a sample whose model happened to generalise well (on repeated texture, a
+    // wrong S_best of a plane and the wrong matches of its copies). BEEMParams::
+    // exploitUnlikelySupports also exploits the hypotheses whose support chance would hardly give.
+    // Over repeated-structure scenes (these seeds are not the training sets', which chose the rule)
+    // the searches with it must succeed more often than without, and every model must be valid.
+    // An S_best of 64 members or more must not see the rule at all.
+    int scenes = 0, solved = 0, solvedWithout = 0;
+    for (int s = 1; s <= 240; s++) {
+        const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
+        TwoViewCase c;
+        try {
+            c = usableSubset(syntheticScene(SCENE_REPEATED_STRUCTURE, 0.1 + 0.1 * f, 0.5 + 0.17 * g, 300, s));
+        } catch (const cv::Exception&) {  // no room for the repeated-structure outliers
+            continue;
+        }
+        scenes++;
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s - 1;
+        without.exploitUnlikelySupports = false;
+        Mat mask, withoutMask;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+        const Mat withoutF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without);
+        if (!F.empty()) {
+            expectValidBeemModel(c, F, mask, params.threshold);
+        }
+        solved += !F.empty() && isSuccess(c, mask);
+        solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
+    }
+    std::printf("unlikely supports: %d of %d repeated-structure scenes solved, %d without the rule\n", solved,
+                scenes, solvedWithout);
+    EXPECT_GE(scenes, 200);
+    EXPECT_GT(solved, solvedWithout) << "the rule solves no scene more than the search without it";
+
+    for (int s = 1; s <= 20; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.5 + 0.02 * s, 0.0, 300, s));
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s - 1;
+        without.exploitUnlikelySupports = false;
+        Mat mask, withoutMask;
+        BEEMReport report, withoutReport;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+        const Mat withoutF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without, withoutReport);
+        ASSERT_FALSE(F.empty()) << "general scene, seed " << s;
+        ASSERT_GE(report.bestSupport, 64)
+            << "general scene, seed " << s << ": S_best too small for this check";
+        ASSERT_FALSE(withoutF.empty()) << "general scene, seed " << s;
+        EXPECT_EQ(withoutReport.iterations, report.iterations) << "general scene, seed " << s;
+        EXPECT_EQ(withoutReport.exploitations, report.exploitations) << "general scene, seed " << s;
+        EXPECT_EQ(0, cvtest::norm(F, withoutF, NORM_INF)) << "general scene, seed " << s;
+        EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << "general scene, seed " << s;
+    }
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 TEST(BEEM_API, bad_input_throws_naming_the_argument) {

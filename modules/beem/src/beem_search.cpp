@@ -22,6 +22,19 @@ const double kSprtLogA = 6.907755;  // log(1000)
 // The share of a hypothesis's support inside S_best from which it is taken for S_best's own model.
 const double kSameModelShare = 0.9;
 
+// BEEMParams::exploitUnlikelySupports: the P_om from which a confirming hypothesis's support counts
+// as unlikely by chance (one chance model in 100 reaches it; 0.94 gave the same successes on the
+// training sets), and the S_best below which the rule runs. The training sets' gains (18107 of
+// 18240 against 18086) all came below 64 members, with or without the bound; without it an
+// S_best of hundreds (70% inliers) also exploited hypotheses of its own model whose support was
+// a little less than 90% inside it: one more exploitation in 3 of the benchmark's 10 scenes at
+// N = 300 and 70% inliers, 3.3% more instructions a call there. Below 32 members: 18097. Half of
+// I_LO for the runs this rule alone starts gave 18107 too, and 8% more instructions than without
+// the rule at N = 300, 10% inliers and a dominant plane instead of 13%: less than it would cost to
+// read, and not kept.
+const double kUnlikelySupportPom = 0.99;
+const size_t kUnlikelySupportBest = 64;
+
 double sprtBadFraction(int n) {
     const double t = std::min(1.0, std::max(0.0, std::log10(n / 300.0)));
     return 0.5 + 0.15 * t;
@@ -200,6 +213,21 @@ Model BEEMSearch::run(BEEMReport& report) {
         bestVersion++;
         return true;
     };
+    // Whether chance would give a hypothesis this support with probability below
+    // kUnlikelySupportPom (BEEMParams::exploitUnlikelySupports). P_om does not decrease with the
+    // support, so the supports on either side of the bar are two ranges, narrowed by each
+    // evaluation (one costs ~4 us; a scan from 3 to the bar took 56 of them at |C| = 8000).
+    int chanceBelow = 2, chanceAbove = n + 1;
+    const auto unlikelyByChance = [&](int support) {
+        if (support <= chanceBelow) return false;
+        if (support >= chanceAbove) return true;
+        if (supportPom(support) >= kUnlikelySupportPom) {
+            chanceAbove = support;
+            return true;
+        }
+        chanceBelow = support;
+        return false;
+    };
     int certain = 0;  // certainSupport, once looked up
     const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
     const bool parallax = !pointSamples_ && params_.planeAndParallax;
@@ -259,11 +287,18 @@ Model BEEMSearch::run(BEEMReport& report) {
             report.sprtRejections++;
             return true;
         };
+        // While a small non-degenerate S_best is being confirmed, a global hypothesis is also
+        // exploited when chance would hardly give its support (below), so those supports are
+        // counted in full.
+        const bool confirmingNonDegenerate = confirming && !shape.degenerate;
+        const bool unlikelyCounts = confirmingNonDegenerate && params_.exploitUnlikelySupports &&
+                                    best.support.size() < kUnlikelySupportBest;
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screenedOut(F[m])) continue;
             // Only a support above the state's best is of use; the count stops once it cannot be.
-            const int bar = (int)std::max(stateBest, candidate.support.size());
+            const size_t floor = unlikelyCounts ? std::min(stateBest, (size_t)2) : stateBest;
+            const int bar = (int)std::max(floor, candidate.support.size());
             if (scorer_.score(F[m], &members, bar) > bar) {
                 candidate.F = F[m];
                 candidate.support.swap(members);
@@ -281,14 +316,21 @@ Model BEEMSearch::run(BEEMReport& report) {
         // set of nearly the same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a
         // second run of 10 samples that ended 2 members from S_best).
         const bool sameModel = confirming && sharedWithBest(candidate.support) >= kSameModelShare;
-        if (!candidate.support.empty() && candidate.support.size() > stateBest && !sameModel) {
-            stateBest = candidate.support.size();
+        // The state's largest support is only a raw 2-SIFT support, and S_best's own may have come
+        // from a sample whose model happened to generalise well. With every confirming hypothesis
+        // exploited (training sets, search seed 0), 81 exploitations grew S_best, 36 of them from
+        // hypotheses whose raw support (3-18 members) was below the state's largest, which the rule
+        // above never sends. Those whose support chance would hardly give are exploited too
+        // (BEEMParams::exploitUnlikelySupports).
+        const size_t raw = candidate.support.size();
+        const bool largest = raw > stateBest;
+        if (raw > 0 && !sameModel && (largest || (unlikelyCounts && unlikelyByChance((int)raw)))) {
+            stateBest = std::max(stateBest, raw);
             // A confirming hypothesis of S_best's own model has a small raw support (5-19 of the 297
             // inliers at |C| = 1500, 10% inliers), which its run grows back to S_best through sets
             // inside it in 2-11 inner samples; the run ends at the first such set (N = 3000 and
             // 10000 at 10% inliers: 6% and 10% less time, the same inliers; training sets 4478 of
             // 4560 instead of 4477, repeated structure 457 of 480 instead of 456).
-            const bool confirmingNonDegenerate = confirming && !shape.degenerate;
             updated = exploit(confirmingNonDegenerate ? &best.support : nullptr);
         }
 

@@ -34,6 +34,7 @@ BEEMParams::BEEMParams()
       wholeSmallBestFit(true),
       planeAndParallax(true),
       completeTwoPlanes(true),
+      exploitUnlikelySupports(true),
       countLocationsOnce(true),
       detector(beem::DETECTOR_SIFT) {}
 

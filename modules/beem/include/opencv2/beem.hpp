@@ -308,6 +308,27 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         @ref beem_method for its effect on the test sets. false gives confirmation by global samples
         alone. Default true. */
     CV_PROP_RW bool completeTwoPlanes;
+    /** @brief While a small S_best is confirmed, also exploits the global hypotheses whose support
+        chance would hardly give, not only the one with the largest support so far.
+
+        Algorithm 1 exploits a hypothesis only when its support is the largest of its state. The
+        supports of global hypotheses are raw 2-SIFT supports, a few members even for a sample of
+        two right matches, and the one that produced S_best may have been a sample whose model
+        happened to generalise well. While a non-degenerate S_best is confirmed by global samples
+        (sweepIfDegenerate), a right hypothesis of a larger, different model then may not beat
+        that bar: with every confirming hypothesis exploited, 36 of the 81 exploitations that grew
+        S_best on the training sets (search seed 0) came from hypotheses with raw supports of 3-18
+        below it. With this on, a confirming hypothesis whose support has
+        P_om >= 0.99 (at most one chance model in 100 has as many supporters) and lies less than
+        90% inside S_best is exploited too, while S_best has fewer than 64 members. A change to
+        Algorithm 1, chosen on training data (`beem_search_training --scale=12`, search seeds 0,
+        7000, 13000 and 29000): 18107 of 18240 successes against 18086 (repeated structure 1896 of
+        1920 against 1879, none lower); exploiting every confirming hypothesis gave the same at
+        16-48% more instructions a call at N = 300-3000 and 10-20% inliers. Its cost
+        (instructions, the benchmark's scenes): 13% more a call at N = 300, 10% inliers and a
+        dominant plane, 0-3% at N = 100-300 and 10-20% inliers otherwise, none at N >= 1000 or at
+        40-70% inliers; see @ref beem_method for its effect on the test sets. Default true. */
+    CV_PROP_RW bool exploitUnlikelySupports;
     /** @brief Counts the correspondences at the same two keypoint locations once.
 
         SIFT gives a keypoint one copy per dominant orientation of its neighbourhood (another angle,
