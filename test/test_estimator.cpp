@@ -824,7 +824,8 @@ TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
     // exploitUnlikelySupports also exploits the hypotheses whose support chance would hardly give.
     // Over repeated-structure scenes (these seeds are not the training sets', which chose the rule)
     // the searches with it must succeed more often than without, and every model must be valid.
-    // An S_best of 64 members or more must not see the rule at all.
+    // An S_best of 64 members or more must not see the rule at all (without that bound, 3 of the
+    // 20 searches at 70% inliers below differ).
     int scenes = 0, solved = 0, solvedWithout = 0;
     for (int s = 1; s <= 240; s++) {
         const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
@@ -854,7 +855,9 @@ TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
     EXPECT_GT(solved, solvedWithout) << "the rule solves no scene more than the search without it";
 
     for (int s = 1; s <= 20; s++) {
-        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.5 + 0.02 * s, 0.0, 300, s));
+        // 70% inliers: confirming hypotheses of S_best's own model with a little less than 90% of
+        // their support inside it are common, which the rule would exploit without its bound.
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));
         BEEMParams params, without;
         params.randomSeed = without.randomSeed = s - 1;
         without.exploitUnlikelySupports = false;

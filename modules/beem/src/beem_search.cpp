@@ -213,9 +213,9 @@ Model BEEMSearch::run(BEEMReport& report) {
         bestVersion++;
         return true;
     };
-    // Whether chance would give a hypothesis this support with probability below
-    // kUnlikelySupportPom (BEEMParams::exploitUnlikelySupports). P_om does not decrease with the
-    // support, so the supports on either side of the bar are two ranges, narrowed by each
+    // Whether a support is unlikely by chance: its P_om (the share of chance models with fewer
+    // supporters) is kUnlikelySupportPom or more (BEEMParams::exploitUnlikelySupports). P_om does not
+    // decrease with the support, so the supports on either side of the bar are two ranges, narrowed by each
     // evaluation (one costs ~4 us; a scan from 3 to the bar took 56 of them at |C| = 8000).
     int chanceBelow = 2, chanceAbove = n + 1;
     const auto unlikelyByChance = [&](int support) {
@@ -296,7 +296,8 @@ Model BEEMSearch::run(BEEMReport& report) {
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screenedOut(F[m])) continue;
-            // Only a support above the state's best is of use; the count stops once it cannot be.
+            // Only a support above the state's best is of use (above 2 while the rule below may
+            // exploit a smaller one); the count stops once it cannot be.
             const size_t floor = unlikelyCounts ? std::min(stateBest, (size_t)2) : stateBest;
             const int bar = (int)std::max(floor, candidate.support.size());
             if (scorer_.score(F[m], &members, bar) > bar) {
@@ -321,7 +322,9 @@ Model BEEMSearch::run(BEEMReport& report) {
         // exploited (training sets, search seed 0), 81 exploitations grew S_best, 36 of them from
         // hypotheses whose raw support (3-18 members) was below the state's largest, which the rule
         // above never sends. Those whose support chance would hardly give are exploited too
-        // (BEEMParams::exploitUnlikelySupports).
+        // (BEEMParams::exploitUnlikelySupports), once they have passed the sequential test against
+        // the state's largest that screens every confirming hypothesis. Of several models of one
+        // sample (seven-point samples) only the largest support is considered, as before.
         const size_t raw = candidate.support.size();
         const bool largest = raw > stateBest;
         if (raw > 0 && !sameModel && (largest || (unlikelyCounts && unlikelyByChance((int)raw)))) {

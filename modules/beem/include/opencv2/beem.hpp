@@ -317,10 +317,12 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         happened to generalise well. While a non-degenerate S_best is confirmed by global samples
         (sweepIfDegenerate), a right hypothesis of a larger, different model then may not beat
         that bar: with every confirming hypothesis exploited, 36 of the 81 exploitations that grew
-        S_best on the training sets (search seed 0) came from hypotheses with raw supports of 3-18
-        below it. With this on, a confirming hypothesis whose support has
+        S_best on the training sets (search seed 0) came from hypotheses whose raw supports, of
+        3-18 members, were below it. With this on, a confirming hypothesis whose support has
         P_om >= 0.99 (at most one chance model in 100 has as many supporters) and lies less than
-        90% inside S_best is exploited too, while S_best has fewer than 64 members. A change to
+        90% inside S_best is exploited too, while S_best has fewer than 64 members (it must still
+        pass the sequential test of screenLocalHypotheses against the largest support, as every
+        confirming hypothesis does). A change to
         Algorithm 1, chosen on training data (`beem_search_training --scale=12`, search seeds 0,
         7000, 13000 and 29000): 18107 of 18240 successes against 18086 (repeated structure 1896 of
         1920 against 1879, none lower); exploiting every confirming hypothesis gave the same at
