@@ -760,6 +760,61 @@ TEST(BEEM_Estimator, small_planar_supports_are_completed_off_the_plane) {
     EXPECT_LT(solvedWithout, solved) << "the completion solves no scene that the search without it does not";
 }
 
+// Repeated-structure scenes 1-240 (N = 300, 10-20% inliers, 50-67% of them on the plane), each
+// searched with the defaults and with @p switchOff applied: the scenes the generator could make,
+// and the successes with and without. Every model of the defaults must be valid.
+struct SolvedWithAndWithout {
+    int scenes = 0, solved = 0, solvedWithout = 0;
+};
+SolvedWithAndWithout solveRepeatedStructure(void (*switchOff)(BEEMParams&)) {
+    SolvedWithAndWithout r;
+    for (int s = 1; s <= 240; s++) {
+        const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
+        TwoViewCase c;
+        try {
+            c = usableSubset(syntheticScene(SCENE_REPEATED_STRUCTURE, 0.1 + 0.1 * f, 0.5 + 0.17 * g, 300, s));
+        } catch (const cv::Exception&) {  // no room for the repeated-structure outliers
+            continue;
+        }
+        r.scenes++;
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s - 1;
+        switchOff(without);
+        Mat mask, withoutMask;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
+        const Mat withoutF =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without);
+        if (!F.empty()) {
+            expectValidBeemModel(c, F, mask, params.threshold);
+        }
+        r.solved += !F.empty() && isSuccess(c, mask);
+        r.solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
+    }
+    return r;
+}
+
+// The search on @p c (BEEMParams::randomSeed @p seed) with the defaults and with @p switchOff applied
+// must be the same: a model or none in both, the same samples and exploitations, F and mask. The
+// defaults' F and report are returned in @p F and @p report.
+void expectSameSearch(const TwoViewCase& c, int seed, void (*switchOff)(BEEMParams&),
+                      const std::string& label, Mat& F, BEEMReport& report) {
+    BEEMParams params, without;
+    params.randomSeed = without.randomSeed = seed;
+    switchOff(without);
+    Mat mask, withoutMask;
+    BEEMReport withoutReport;
+    F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+    const Mat withoutF =
+        findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without, withoutReport);
+    ASSERT_EQ(F.empty(), withoutF.empty()) << label;
+    EXPECT_EQ(withoutReport.iterations, report.iterations) << label;
+    EXPECT_EQ(withoutReport.exploitations, report.exploitations) << label;
+    if (!F.empty()) {
+        EXPECT_EQ(0, cvtest::norm(F, withoutF, NORM_INF)) << label;
+    }
+    EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << label;
+}
+
 TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     // Repeated texture: wrong matches that join points of the plane to copies of their matches one
     // period away lie on a second homography, and with the plane's right matches they make one F.
@@ -769,50 +824,18 @@ TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     // repeated-structure scenes, the searches with it must succeed more often than without, and
     // every model must be valid. Without a plane (general scenes) it must change nothing: a plane
     // must hold half of S_best for the test to run.
-    int scenes = 0, solved = 0, solvedWithout = 0;
-    for (int s = 1; s <= 240; s++) {
-        const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
-        TwoViewCase c;
-        try {
-            c = usableSubset(syntheticScene(SCENE_REPEATED_STRUCTURE, 0.1 + 0.1 * f, 0.5 + 0.17 * g, 300, s));
-        } catch (const cv::Exception&) {  // no room for the repeated-structure outliers
-            continue;
-        }
-        scenes++;
-        BEEMParams params, without;
-        params.randomSeed = without.randomSeed = s - 1;
-        without.completeTwoPlanes = false;
-        Mat mask, withoutMask;
-        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
-        const Mat withoutF =
-            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without);
-        if (!F.empty()) {
-            expectValidBeemModel(c, F, mask, params.threshold);
-        }
-        solved += !F.empty() && isSuccess(c, mask);
-        solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
-    }
+    const auto off = [](BEEMParams& p) { p.completeTwoPlanes = false; };
+    const SolvedWithAndWithout r = solveRepeatedStructure(off);
     std::printf("two-plane supports: %d of %d repeated-structure scenes solved, %d without the completion\n",
-                solved, scenes, solvedWithout);
-    EXPECT_GE(scenes, 200);
-    EXPECT_GT(solved, solvedWithout) << "the completion solves no scene more than the search without it";
+                r.solved, r.scenes, r.solvedWithout);
+    EXPECT_GE(r.scenes, 200);
+    EXPECT_GT(r.solved, r.solvedWithout) << "the completion solves no scene more than the search without it";
 
     for (int s = 1; s <= 20; s++) {
         const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1 + 0.01 * s, 0.0, 300, s));
-        BEEMParams params, without;
-        params.randomSeed = without.randomSeed = s - 1;
-        without.completeTwoPlanes = false;
-        Mat mask, withoutMask;
-        BEEMReport report, withoutReport;
-        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
-        const Mat withoutF =
-            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without, withoutReport);
-        ASSERT_EQ(F.empty(), withoutF.empty()) << "general scene, seed " << s;
-        EXPECT_EQ(withoutReport.iterations, report.iterations) << "general scene, seed " << s;
-        if (!F.empty()) {
-            EXPECT_EQ(0, cvtest::norm(F, withoutF, NORM_INF)) << "general scene, seed " << s;
-        }
-        EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << "general scene, seed " << s;
+        Mat F;
+        BEEMReport report;
+        expectSameSearch(c, s - 1, off, format("general scene, seed %d", s), F, report);
     }
 }
 
@@ -826,54 +849,23 @@ TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
     // the searches with it must succeed more often than without, and every model must be valid.
     // An S_best of 64 members or more must not see the rule at all (without that bound, 3 of the
     // 20 searches at 70% inliers below differ).
-    int scenes = 0, solved = 0, solvedWithout = 0;
-    for (int s = 1; s <= 240; s++) {
-        const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
-        TwoViewCase c;
-        try {
-            c = usableSubset(syntheticScene(SCENE_REPEATED_STRUCTURE, 0.1 + 0.1 * f, 0.5 + 0.17 * g, 300, s));
-        } catch (const cv::Exception&) {  // no room for the repeated-structure outliers
-            continue;
-        }
-        scenes++;
-        BEEMParams params, without;
-        params.randomSeed = without.randomSeed = s - 1;
-        without.exploitUnlikelySupports = false;
-        Mat mask, withoutMask;
-        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params);
-        const Mat withoutF =
-            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without);
-        if (!F.empty()) {
-            expectValidBeemModel(c, F, mask, params.threshold);
-        }
-        solved += !F.empty() && isSuccess(c, mask);
-        solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
-    }
-    std::printf("unlikely supports: %d of %d repeated-structure scenes solved, %d without the rule\n", solved,
-                scenes, solvedWithout);
-    EXPECT_GE(scenes, 200);
-    EXPECT_GT(solved, solvedWithout) << "the rule solves no scene more than the search without it";
+    const auto off = [](BEEMParams& p) { p.exploitUnlikelySupports = false; };
+    const SolvedWithAndWithout r = solveRepeatedStructure(off);
+    std::printf("unlikely supports: %d of %d repeated-structure scenes solved, %d without the rule\n",
+                r.solved, r.scenes, r.solvedWithout);
+    EXPECT_GE(r.scenes, 200);
+    EXPECT_GT(r.solved, r.solvedWithout) << "the rule solves no scene more than the search without it";
 
     for (int s = 1; s <= 20; s++) {
         // 70% inliers: confirming hypotheses of S_best's own model with a little less than 90% of
         // their support inside it are common, which the rule would exploit without its bound.
         const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));
-        BEEMParams params, without;
-        params.randomSeed = without.randomSeed = s - 1;
-        without.exploitUnlikelySupports = false;
-        Mat mask, withoutMask;
-        BEEMReport report, withoutReport;
-        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
-        const Mat withoutF =
-            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, withoutMask, without, withoutReport);
-        ASSERT_FALSE(F.empty()) << "general scene, seed " << s;
-        ASSERT_GE(report.bestSupport, 64)
-            << "general scene, seed " << s << ": S_best too small for this check";
-        ASSERT_FALSE(withoutF.empty()) << "general scene, seed " << s;
-        EXPECT_EQ(withoutReport.iterations, report.iterations) << "general scene, seed " << s;
-        EXPECT_EQ(withoutReport.exploitations, report.exploitations) << "general scene, seed " << s;
-        EXPECT_EQ(0, cvtest::norm(F, withoutF, NORM_INF)) << "general scene, seed " << s;
-        EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << "general scene, seed " << s;
+        const std::string label = format("general scene, seed %d", s);
+        Mat F;
+        BEEMReport report;
+        expectSameSearch(c, s - 1, off, label, F, report);
+        ASSERT_FALSE(F.empty()) << label;
+        ASSERT_GE(report.bestSupport, 64) << label << ": S_best too small for this check";
     }
 }
 
