@@ -284,7 +284,10 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     shape.planarFraction = planarFraction(members, &off);
     shape.spread = allRadius_ > 0 ? regionRadius(members) / allRadius_ : 1.0;
     const double offPlane = (1 - shape.planarFraction) * (double)support.size();
-    const bool planar = shape.planarFraction >= kDegenerateShare && !(pom_ && pom_((int)offPlane) >= 1.0);
+    // The members off the plane are no more than chance gives a wrong model (their P_om below 1):
+    // members that no chance model could have pin F down themselves.
+    const auto chanceOffPlane = [&] { return !(pom_ && pom_((int)offPlane) >= 1.0); };
+    const bool planar = shape.planarFraction >= kDegenerateShare && chanceOffPlane();
     shape.degenerate = planar || offPlane < kMinOffPlane || shape.spread < kRegionSpread;
     // The members off a plane that holds half of S_best or more: on a second plane of five of them
     // or more? Any four lie on a homography, and at eight members off the plane half of them always
@@ -292,13 +295,11 @@ SupportShape SupportDegeneracy::assess(const std::vector<int>& support) const {
     // 8-9 members off the plane at random depths, that cost 10% more instructions a call on the
     // benchmark's scenes and 18% on seeds 300000-300049; with five, 0% and 12% (6 of those 50
     // calls have five of the nine on a homography). The training sets gave 18086 successes both
-    // ways.
-    // And, as for the planar rule, the members off the plane are no more than chance gives a wrong
-    // model (their P_om below 1): members that no chance model could have pin F down themselves.
-    if (!shape.degenerate && shape.planarFraction >= kTwoPlaneShare && off.size() >= 5) {
+    // ways. And, as for the planar rule, only while the members off the plane are no more than
+    // chance gives (tested first: it decides without the second plane's samples).
+    if (!shape.degenerate && shape.planarFraction >= kTwoPlaneShare && off.size() >= 5 && chanceOffPlane()) {
         const double second = planarFraction(off, nullptr);
-        shape.twoPlanes = second >= kTwoPlaneShare && second * (double)off.size() >= 5 - 1e-9 &&
-                          !(pom_ && pom_((int)offPlane) >= 1.0);
+        shape.twoPlanes = second >= kTwoPlaneShare && second * (double)off.size() >= 5 - 1e-9;
     }
     assessed_ = true;
     lastSupport_ = support;
