@@ -489,6 +489,27 @@ TEST(BEEM_Estimator, ending_exploitation_once_settled_leaves_degenerate_supports
     }
 }
 
+TEST(BEEM_Estimator, ending_exploitation_once_settled_tests_a_grown_support_again) {
+    // With most inliers on a plane, the support the re-fits first settle on can be the plane's
+    // alone, which is degenerate: the run goes on, grows onto the inliers off the plane, and settles
+    // again there. That support is tested too, and the run ends. (Tested once per run, 3 of these
+    // 30 scenes drew all of I_LO's samples after reaching it, as many as the paper's rule.)
+    int labelled = 0, inliersOn = 0, inliersOff = 0;
+    for (int s = 0; s < 30; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_DOMINANT_PLANE, 0.7, 0.7, 300, 540 + s));
+        for (int label : c.labels) labelled += label != LABEL_OUTLIER;
+        BEEMParams paper;
+        paper.exploitationSettledSamples = 0;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), paper, 540 + s);
+        EXPECT_TRUE(r.successOn) << "seed " << 540 + s;
+        EXPECT_FALSE(r.on.degenerateSupport) << "seed " << 540 + s;
+        EXPECT_LT(exploitationSamples(r.on), exploitationSamples(r.off)) << "seed " << 540 + s;
+        inliersOn += r.inliersOn;
+        inliersOff += r.inliersOff;
+    }
+    EXPECT_GE(inliersOn, inliersOff - 0.01 * labelled) << "labelled inliers found with and without the rule";
+}
+
 // The two stopping rules, each with what it promises when it says it stopped.
 void expectStopInvariants(const BEEMReport& r, const BEEMParams& params, const std::string& where) {
     if (r.stopReason == BEEMReport::STOP_CONVERGED) {

@@ -211,8 +211,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
 
         Such samples cannot restart the count of I_LO (maxNoImprovement), and after a few of them the
         others rarely do: S is then a fixed point of the re-fit. Only an S that is not degenerate
-        ends this way (the test of sweepIfDegenerate, once per run when the count is reached): from a
-        plane or a small region, later samples can still reach the inliers off it. This is a change
+        ends this way (the test of sweepIfDegenerate, when the count is reached, and again whenever S
+        has changed since): from a plane or a small region, later samples can still reach the
+        inliers off it. This is a change
         to exploitation's rule; 0 gives the paper's (only I_LO samples without improvement end a
         run). Chosen on the 4560 training scenes of samples/beem_search_training (`--scale=12`):
         successes 4478 with 0, 4467 with 1 (10 of the 11 lost on repeated structure, whose wrong
