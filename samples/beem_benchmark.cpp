@@ -100,6 +100,48 @@ std::vector<int> runOrder(size_t methods, const std::string& name, int run) {
     return order;
 }
 
+// The state of the caches when a timed call starts (--cache). With each method only after the one
+// before it (shared), a USAC flag that follows another finds OpenCV's USAC code and tables in the
+// caches, and BEEM, run once per scene, never finds its own: at N = 300 and 70% inliers
+// USAC_DEFAULT took 0.13-0.16 ms after another USAC flag and 0.22-0.24 ms after BEEM or a flush of
+// the caches, and BEEM 0.17-0.19 ms after itself and 0.24-0.29 ms after anything else (2026-12-25,
+// this machine). So every timed call starts from the same state for all methods: cold (the
+// default: a buffer twice the size of a 32 MiB last-level cache written first, as the feature
+// detection and matching between two estimations in a pipeline would) or warm (the same method
+// first runs, untimed, on another scene of the set, as in a loop over many pairs).
+enum CacheState { CACHE_COLD, CACHE_WARM, CACHE_SHARED };
+
+CacheState parseCacheState(const std::string& s) {
+    if (s == "cold") return CACHE_COLD;
+    if (s == "warm") return CACHE_WARM;
+    if (s == "shared") return CACHE_SHARED;
+    CV_Error(Error::StsBadArg, "--cache must be cold, warm or shared, not '" + s + "'");
+}
+
+const char* cacheStateText(CacheState state) {
+    switch (state) {
+        case CACHE_COLD:
+            return "cold: before each timed call a 64 MiB buffer is written, so that no method finds its "
+                   "code or data in the caches (as after the feature detection and matching between two "
+                   "estimations)";
+        case CACHE_WARM:
+            return "warm: before each timed call the same method runs once, untimed, on another scene of "
+                   "the set (as in a loop over many pairs)";
+        default:
+            return "shared: each method finds the caches as the method before it left them";
+    }
+}
+
+// Writes one byte of every cache line of a buffer twice the size of the last-level cache (their
+// sum is stored where the compiler must keep it, so that the writes are made).
+volatile uchar flushSum;
+void flushCaches() {
+    static std::vector<uchar> buffer(64u << 20);
+    uchar sum = 0;
+    for (size_t i = 0; i < buffer.size(); i += 64) sum = (uchar)(sum + ++buffer[i]);
+    flushSum = sum;
+}
+
 // The grid value nearest to the requested one, so that --plot-n=300 works with any --sizes.
 template <typename T>
 T nearest(const std::vector<T>& values, double wanted, bool logScale) {
@@ -246,6 +288,7 @@ int main(int argc, char** argv) {
         "{out-csv | | optional CSV of every cell and method}"
         "{real | true | also time the real pairs: aloe at 1/2 and full size, the chessboard rig, graf1/graf3}"
         "{profile-sizes | 300,1000,3000,10000 | N of the per-stage profile of BEEM (empty: none)}"
+        "{cache | cold | cache state at each timed call: cold, warm or shared (see the report)}"
         "{command | | the command to quote in the report (scripts/benchmark.sh passes its own)}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Times BEEM against OpenCV's USAC and RANSAC on synthetic scenes; writes a report, a plot.");
@@ -263,6 +306,7 @@ int main(int argc, char** argv) {
     std::string command = parser.get<std::string>("command");
     const bool withReal = parser.get<bool>("real");
     const std::string profileSizes = parser.get<std::string>("profile-sizes");
+    const CacheState cache = parseCacheState(parser.get<std::string>("cache"));
     if (!parser.check()) {
         parser.printErrors();
         return 2;
@@ -298,11 +342,16 @@ int main(int argc, char** argv) {
         for (double rate : grid.rates)
             for (double share : grid.shares) {
                 const std::string cell = cellName(n, rate, share);
+                std::vector<beem::TwoViewCase> scenes;
+                for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
                 for (int r = 0; r < runs; r++) {
-                    const beem::TwoViewCase c = cellScene(n, rate, share, r);
+                    const beem::TwoViewCase& c = scenes[(size_t)r];
                     const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
                     for (size_t k = 0; k < grid.methods.size(); k++) {
                         const int m = grid.methods[(size_t)order[k]];
+                        if (cache == CACHE_COLD) flushCaches();
+                        if (cache == CACHE_WARM)
+                            beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r);
                         const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
                         failedCalls += run.F.empty();
                         table.add(cell, m, beem::scoreRun(c, run), run.milliseconds);
@@ -333,8 +382,10 @@ int main(int argc, char** argv) {
         for (const auto& set : sets) {
             RealRow row;
             row.name = set.first;
-            for (const beem::TwoViewCase& full : set.second) {
-                const beem::TwoViewCase c = beem::usableSubset(full, 0.8);
+            std::vector<beem::TwoViewCase> usable;
+            for (const beem::TwoViewCase& full : set.second) usable.push_back(beem::usableSubset(full, 0.8));
+            for (size_t p = 0; p < usable.size(); p++) {
+                const beem::TwoViewCase& c = usable[p];
                 row.usable += (int)c.ratios.size();
                 row.labelled = row.labelled && !c.labels.empty();
                 for (int r = 0; r < runs; r++) {
@@ -343,9 +394,14 @@ int main(int argc, char** argv) {
                     for (size_t k = 0; k <= grid.methods.size(); k++) {
                         const size_t slot = (size_t)order[k];
                         const int m = slot < grid.methods.size() ? grid.methods[slot] : kPointsOnly;
-                        const beem::MethodRun run = m == kPointsOnly
-                                                        ? pointsOnlyRun(c, threshold, maxIters, r)
-                                                        : beem::runMethod(c, m, threshold, maxIters, r);
+                        const auto call = [&](const beem::TwoViewCase& on, int seed) {
+                            return m == kPointsOnly ? pointsOnlyRun(on, threshold, maxIters, seed)
+                                                    : beem::runMethod(on, m, threshold, maxIters, seed);
+                        };
+                        if (cache == CACHE_COLD) flushCaches();
+                        // Warm: the set's next pair, or this one with another seed in a set of one.
+                        if (cache == CACHE_WARM) call(usable[(p + 1) % usable.size()], r + runs);
+                        const beem::MethodRun run = call(c, r);
                         row.times[m].push_back(run.milliseconds);
                         row.accepted[m].push_back(run.mask.empty() ? 0 : countNonZero(run.mask));
                         row.runs[m]++;
@@ -372,14 +428,23 @@ int main(int argc, char** argv) {
                 row.n = n;
                 row.rate = rate;
                 row.share = share;
+                std::vector<beem::TwoViewCase> scenes;
+                for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
+                // The grid's cache state before each of the two timed calls.
+                const auto prepare = [&](int m, int r) {
+                    if (cache == CACHE_COLD) flushCaches();
+                    if (cache == CACHE_WARM)
+                        beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r);
+                };
                 for (int r = 0; r < runs; r++) {
-                    const beem::TwoViewCase c = cellScene(n, rate, share, r);
+                    const beem::TwoViewCase& c = scenes[(size_t)r];
                     BEEMParams params;
                     params.threshold = threshold;
                     params.maxIterations = maxIters;
                     params.randomSeed = r;
                     BEEMReport report;
                     Mat mask;
+                    prepare(beem::METHOD_BEEM, r);
                     const int64 t0 = getTickCount();
                     findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
                     const double total = 1000.0 * (double)(getTickCount() - t0) / getTickFrequency();
@@ -392,6 +457,7 @@ int main(int argc, char** argv) {
                     row.points.push_back(report.pointsTime);
                     row.search.push_back(report.searchTime);
                     row.refine.push_back(report.refineTime);
+                    prepare(beem::METHOD_USAC_DEFAULT, r);
                     row.usacDefault.push_back(
                         beem::runMethod(c, beem::METHOD_USAC_DEFAULT, threshold, maxIters, r).milliseconds);
                 }
@@ -442,6 +508,7 @@ int main(int argc, char** argv) {
           "an even count), in ms. In each run all methods work on the same scene one after the other, "
           "in an order drawn for that run (so that each method comes first, last and after each other one "
           "about equally often), in this one process\n"
+       << "- Caches at each timed call (--cache): " << cacheStateText(cache) << "\n"
        << "- BEEM / USAC_DEFAULT: median BEEM time over median USAC_DEFAULT time in the same cell\n"
        << "- Success (the %): beem::isSuccess through beem::scoreRun on the given correspondences: the "
           "mask holds >= 75% of the labelled inliers and >= 50% of those off the degenerate "
