@@ -836,35 +836,6 @@ void expectSameSearch(const TwoViewCase& c, int seed, void (*switchOff)(BEEMPara
     EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << label;
 }
 
-TEST(BEEM_Estimator, confirming_samples_inside_a_large_best_are_counted_without_a_model) {
-    // While a non-degenerate S_best of 64 members or more is confirmed, a global sample drawn wholly
-    // from it gives S_best's own model again: counted, not scored, and the search is the same.
-    const auto off = [](BEEMParams& p) { p.skipSamplesInsideBest = false; };
-    int skipped = 0, confirming = 0;
-    for (int s = 0; s < 20; s++) {
-        const bool plane = s % 4 == 3;
-        const double rate = s % 2 ? 0.7 : 0.4;
-        const TwoViewCase c = usableSubset(syntheticScene(plane ? SCENE_DOMINANT_PLANE : SCENE_GENERAL, rate,
-                                                          plane ? 0.7 : 0, s % 3 ? 300 : 1000, 620 + s));
-        const std::string label = "seed " + std::to_string(620 + s);
-        Mat F;
-        BEEMReport report;
-        expectSameSearch(c, 620 + s, off, label, F, report);
-        EXPECT_FALSE(F.empty()) << label;
-        EXPECT_EQ(BEEMReport::STOP_NOT_DEGENERATE, report.stopReason) << label;
-        EXPECT_GE(report.bestSupport, 64) << label;
-        // The sample that found S_best was not drawn from it.
-        EXPECT_LT(report.samplesInsideBest, report.globalExplorations) << label;
-        skipped += report.samplesInsideBest;
-        confirming += report.globalExplorations - 1;
-    }
-    std::cout << "  confirming samples drawn wholly from S_best: " << skipped << " of at most " << confirming
-              << "\n";
-    // At 40-70% inliers a two-correspondence sample drawn by P_in lies inside S_best more often
-    // than not: the rule has something to skip.
-    EXPECT_GT(skipped, 0);
-}
-
 TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     // Repeated texture: wrong matches that join points of the plane to copies of their matches one
     // period away lie on a second homography, and with the plane's right matches they make one F.

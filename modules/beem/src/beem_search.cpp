@@ -35,13 +35,6 @@ const double kSameModelShare = 0.9;
 const double kUnlikelySupportPom = 0.99;
 const size_t kUnlikelySupportBest = 64;
 
-// BEEMParams::skipSamplesInsideBest: the S_best from which a confirming sample drawn wholly from it
-// is counted without a model. On the training sets 45642 confirming samples were drawn wholly from
-// S_best; 1398 of their hypotheses were exploited (their raw supports, of a few members, lay less
-// than 90% inside a small S_best), 49 of those grew S_best, all from S_best's of 27-54 members.
-// From 64 members none did (54 exploited).
-const size_t kSkipInsideBest = 64;
-
 double sprtBadFraction(int n) {
     const double t = std::min(1.0, std::max(0.0, std::log10(n / 300.0)));
     return 0.5 + 0.15 * t;
@@ -269,15 +262,8 @@ Model BEEMSearch::run(BEEMReport& report) {
             report.localExplorations++;
         }
         report.iterations++;
-        // A confirming global sample drawn wholly from a large non-degenerate S_best: its model is
-        // S_best's own found again, which the test of sameModel below would not exploit; it is
-        // counted in eq. (1)'s bound without its model (BEEMParams::skipSamplesInsideBest).
-        bool insideBest = params_.skipSamplesInsideBest && confirming && !shape.degenerate && !local &&
-                          best.support.size() >= kSkipInsideBest;
-        for (size_t j = 0; insideBest && j < sample.size(); j++) insideBest = inBest_[sample[j]] != 0;
-        report.samplesInsideBest += insideBest;
         Eigen::Matrix3d F[3];
-        const int count = insideBest ? 0 : modelFromSample(corr_, sample, extra, buffer, F, pointSamples_);
+        const int count = modelFromSample(corr_, sample, extra, buffer, F, pointSamples_);
 
         // Each state sends a hypothesis to exploitation only when its support is the largest found
         // in that state (Algorithm 1). Once S_best is trusted (P_q = 1), a local hypothesis whose

@@ -35,7 +35,6 @@ BEEMParams::BEEMParams()
       planeAndParallax(true),
       completeTwoPlanes(true),
       exploitUnlikelySupports(true),
-      skipSamplesInsideBest(true),
       countLocationsOnce(true),
       detector(beem::DETECTOR_SIFT) {}
 
@@ -54,7 +53,6 @@ BEEMReport::BEEMReport()
       localExplorations(0),
       exploitations(0),
       sprtRejections(0),
-      samplesInsideBest(0),
       estimatedInlierRate(0),
       priorScale(1),
       priorFitResidual(0),

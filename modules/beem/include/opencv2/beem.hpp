@@ -332,24 +332,6 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         dominant plane, 0-3% at N = 100-300 and 10-20% inliers otherwise, none at N >= 1000 or at
         40-70% inliers; see @ref beem_method for its effect on the test sets. Default true. */
     CV_PROP_RW bool exploitUnlikelySupports;
-    /** @brief While a non-degenerate S_best of 64 members or more is confirmed, a global sample
-        drawn wholly from S_best is counted without fitting and scoring its model.
-
-        While a non-degenerate S_best is confirmed by global samples (sweepIfDegenerate), every
-        sample counts toward eq. (1)'s bound and its model is scored on all of C. A sample drawn
-        wholly from S_best gives S_best's own model again, whose support lies almost wholly inside
-        S_best; such hypotheses are not exploited (exploitUnlikelySupports aside) and do not change
-        S_best. With this on such a sample is still counted (BEEMReport::samplesInsideBest), but its
-        model is neither fitted nor scored. A change to Algorithm 1's count of hypotheses, chosen on
-        training data: on the training sets (`beem_search_training --scale=12`, search seeds 0,
-        7000, 13000 and 29000) 45642 confirming samples were drawn wholly from S_best, 49 of their
-        hypotheses grew S_best, all while it had 27-54 members, none from 64 on; with this on the
-        same 18108 successes of 18240 and mean samples a set, the N = 100 cells of seeds
-        300000-300999, the location twins (`--twins=0.12`) and the prior's real training pairs
-        unchanged, and on 160 searches of the benchmark's scenes the same F and inliers (2 with 1-2
-        samples fewer). 3-6% fewer instructions a call wherever S_best has 64 members or more
-        (N = 300-10000 at 10-70% inliers; none at N = 300 and 10%). Default true. */
-    CV_PROP_RW bool skipSamplesInsideBest;
     /** @brief Counts the correspondences at the same two keypoint locations once.
 
         SIFT gives a keypoint one copy per dominant orientation of its neighbourhood (another angle,
@@ -430,15 +412,12 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         SAMPLE_POINTS = 1  //!< hypotheses from seven point correspondences (points only, or keypoints
                            //!< without orientation or size)
     };
-    CV_PROP_RW int sampleKind;          //!< the SampleKind of the search's samples
-    CV_PROP_RW int iterations;          //!< all samples drawn
-    CV_PROP_RW int globalExplorations;  //!< global exploration samples (the paper's parenthesised count)
-    CV_PROP_RW int localExplorations;   //!< local exploration samples
-    CV_PROP_RW int exploitations;       //!< times the exploitation state was entered
-    CV_PROP_RW int sprtRejections;      //!< hypotheses rejected early by the sequential test
-    //! confirming global samples drawn wholly from S_best, counted without a model
-    //! (BEEMParams::skipSamplesInsideBest)
-    CV_PROP_RW int samplesInsideBest;
+    CV_PROP_RW int sampleKind;              //!< the SampleKind of the search's samples
+    CV_PROP_RW int iterations;              //!< all samples drawn
+    CV_PROP_RW int globalExplorations;      //!< global exploration samples (the paper's parenthesised count)
+    CV_PROP_RW int localExplorations;       //!< local exploration samples
+    CV_PROP_RW int exploitations;           //!< times the exploitation state was entered
+    CV_PROP_RW int sprtRejections;          //!< hypotheses rejected early by the sequential test
     CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit; -1 without ratios (no prior)
     CV_PROP_RW double priorScale;           //!< scale of the inlier ratio density (1 = as learned)
     CV_PROP_RW double priorFitResidual;     //!< RMS residual of the CDF fit
