@@ -118,6 +118,10 @@ CacheState parseCacheState(const std::string& s) {
     CV_Error(Error::StsBadArg, "--cache must be cold, warm or shared, not '" + s + "'");
 }
 
+const char* cacheStateName(CacheState state) {
+    return state == CACHE_COLD ? "cold" : state == CACHE_WARM ? "warm" : "shared";
+}
+
 const char* cacheStateText(CacheState state) {
     switch (state) {
         case CACHE_COLD:
@@ -288,7 +292,8 @@ int main(int argc, char** argv) {
         "{out-csv | | optional CSV of every cell and method}"
         "{real | true | also time the real pairs: aloe at 1/2 and full size, the chessboard rig, graf1/graf3}"
         "{profile-sizes | 300,1000,3000,10000 | N of the per-stage profile of BEEM (empty: none)}"
-        "{cache | cold | cache state at each timed call: cold, warm or shared (see the report)}"
+        "{cache | cold,warm | cache states at each timed call: cold, warm or shared (see the report); the "
+        "grid runs under each, the report's tables are of the first and the time ratios of all}"
         "{command | | the command to quote in the report (scripts/benchmark.sh passes its own)}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Times BEEM against OpenCV's USAC and RANSAC on synthetic scenes; writes a report, a plot.");
@@ -306,7 +311,10 @@ int main(int argc, char** argv) {
     std::string command = parser.get<std::string>("command");
     const bool withReal = parser.get<bool>("real");
     const std::string profileSizes = parser.get<std::string>("profile-sizes");
-    const CacheState cache = parseCacheState(parser.get<std::string>("cache"));
+    std::vector<CacheState> caches;
+    for (const std::string& state : splitList(parser.get<std::string>("cache")))
+        caches.push_back(parseCacheState(state));
+    if (caches.empty()) CV_Error(Error::StsBadArg, "--cache needs at least one cache state");
     if (!parser.check()) {
         parser.printErrors();
         return 2;
@@ -336,34 +344,40 @@ int main(int argc, char** argv) {
     const std::string loadBefore = loadAverage();
     const auto wallStart = std::chrono::steady_clock::now();
 
-    beem::EvaluationTable table;
-    int failedCalls = 0;  // runs that returned no model
-    for (int n : grid.sizes)
-        for (double rate : grid.rates)
-            for (double share : grid.shares) {
-                const std::string cell = cellName(n, rate, share);
-                std::vector<beem::TwoViewCase> scenes;
-                for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
-                for (int r = 0; r < runs; r++) {
-                    const beem::TwoViewCase& c = scenes[(size_t)r];
-                    const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
-                    for (size_t k = 0; k < grid.methods.size(); k++) {
-                        const int m = grid.methods[(size_t)order[k]];
-                        if (cache == CACHE_COLD) flushCaches();
-                        if (cache == CACHE_WARM)
-                            beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r);
-                        const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
-                        failedCalls += run.F.empty();
-                        table.add(cell, m, beem::scoreRun(c, run), run.milliseconds);
+    // The grid under each cache state of --cache; the first state's table is the report's main one.
+    std::vector<beem::EvaluationTable> tables(caches.size());
+    int failedCalls = 0;  // runs that returned no model, under the first state
+    for (size_t state = 0; state < caches.size(); state++) {
+        const CacheState cache = caches[state];
+        for (int n : grid.sizes)
+            for (double rate : grid.rates)
+                for (double share : grid.shares) {
+                    const std::string cell = cellName(n, rate, share);
+                    std::vector<beem::TwoViewCase> scenes;
+                    for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
+                    for (int r = 0; r < runs; r++) {
+                        const beem::TwoViewCase& c = scenes[(size_t)r];
+                        const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
+                        for (size_t k = 0; k < grid.methods.size(); k++) {
+                            const int m = grid.methods[(size_t)order[k]];
+                            if (cache == CACHE_COLD) flushCaches();
+                            if (cache == CACHE_WARM)
+                                beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r);
+                            const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
+                            if (state == 0) failedCalls += run.F.empty();
+                            tables[state].add(cell, m, beem::scoreRun(c, run), run.milliseconds);
+                        }
                     }
+                    std::fprintf(stderr, "%-6s %-32s", cacheStateName(cache), cell.c_str());
+                    for (int m : grid.methods)
+                        std::fprintf(stderr, " %s %s ms %.0f%%", beem::methodName(m).c_str(),
+                                     formatMs(tables[state].medianMilliseconds(cell, m)).c_str(),
+                                     100 * tables[state].successRate(cell, m));
+                    std::fprintf(stderr, "\n");
                 }
-                std::fprintf(stderr, "%-32s", cell.c_str());
-                for (int m : grid.methods)
-                    std::fprintf(stderr, " %s %s ms %.0f%%", beem::methodName(m).c_str(),
-                                 formatMs(table.medianMilliseconds(cell, m)).c_str(),
-                                 100 * table.successRate(cell, m));
-                std::fprintf(stderr, "\n");
-            }
+    }
+    const beem::EvaluationTable& table = tables[0];
+    const CacheState cache = caches[0];
 
     // ---- Real pairs: every method on the same matches, seeds 0..runs-1, interleaved.
     std::vector<RealRow> realRows;
@@ -508,7 +522,11 @@ int main(int argc, char** argv) {
           "an even count), in ms. In each run all methods work on the same scene one after the other, "
           "in an order drawn for that run (so that each method comes first, last and after each other one "
           "about equally often), in this one process\n"
-       << "- Caches at each timed call (--cache): " << cacheStateText(cache) << "\n"
+       << "- Caches at each timed call (--cache): " << cacheStateText(cache);
+    for (size_t state = 1; state < caches.size(); state++)
+        md << "; the grid also ran " << cacheStateText(caches[state])
+           << ", whose time ratios follow the table";
+    md << "\n"
        << "- BEEM / USAC_DEFAULT: median BEEM time over median USAC_DEFAULT time in the same cell\n"
        << "- Success (the %): beem::isSuccess through beem::scoreRun on the given correspondences: the "
           "mask holds >= 75% of the labelled inliers and >= 50% of those off the degenerate "
@@ -544,6 +562,39 @@ int main(int argc, char** argv) {
                        << " |";
                 md << "\n";
             }
+
+    // The time ratios under every cache state: how far the comparison depends on them.
+    const bool withProsac = has(beem::METHOD_USAC_PROSAC);
+    if (withRatio && caches.size() > 1) {
+        md << "\nMedian BEEM time over the median time of USAC_DEFAULT"
+           << (withProsac ? " and of USAC_PROSAC" : "")
+           << " in the same cell, under each cache state (the same scenes and seeds)\n\n| N | inlier rate | "
+              "deg. share |";
+        for (CacheState state : caches)
+            md << " " << cacheStateName(state) << ": / USAC_DEFAULT |"
+               << (withProsac ? std::string(" ") + cacheStateName(state) + ": / USAC_PROSAC |" : "");
+        md << "\n| ---: | ---: | ---: |";
+        for (size_t state = 0; state < caches.size(); state++)
+            md << (withProsac ? " ---: | ---: |" : " ---: |");
+        md << "\n";
+        for (int n : grid.sizes)
+            for (double rate : grid.rates)
+                for (double share : grid.shares) {
+                    const std::string cell = cellName(n, rate, share);
+                    md << "| " << n << " | " << rate << " | " << share << " |";
+                    for (const beem::EvaluationTable& t : tables) {
+                        const double beemMs = t.medianMilliseconds(cell, beem::METHOD_BEEM);
+                        md << " "
+                           << formatRatio(beemMs, t.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT))
+                           << " |";
+                        if (withProsac)
+                            md << " "
+                               << formatRatio(beemMs, t.medianMilliseconds(cell, beem::METHOD_USAC_PROSAC))
+                               << " |";
+                    }
+                    md << "\n";
+                }
+    }
 
     if (!realRows.empty()) {
         md << "\n## Real pairs\n\nSIFT matches of the setup's images (`opencv-doc`), usable (ratio <= 0.8), "
