@@ -312,14 +312,14 @@ int main(int argc, char** argv) {
     const bool withReal = parser.get<bool>("real");
     const std::string profileSizes = parser.get<std::string>("profile-sizes");
     std::vector<CacheState> caches;
-    for (const std::string& state : splitList(parser.get<std::string>("cache")))
-        caches.push_back(parseCacheState(state));
-    if (caches.empty()) CV_Error(Error::StsBadArg, "--cache needs at least one cache state");
     if (!parser.check()) {
         parser.printErrors();
         return 2;
     }
     try {
+        for (const std::string& state : splitList(parser.get<std::string>("cache")))
+            caches.push_back(parseCacheState(state));
+        if (caches.empty()) CV_Error(Error::StsBadArg, "--cache needs at least one cache state");
         grid.sizes = parseList<int>(parser.get<std::string>("sizes"), "sizes");
         grid.rates = parseList<double>(parser.get<std::string>("rates"), "rates");
         grid.shares = parseList<double>(parser.get<std::string>("shares"), "shares");
@@ -362,7 +362,8 @@ int main(int argc, char** argv) {
                             const int m = grid.methods[(size_t)order[k]];
                             if (cache == CACHE_COLD) flushCaches();
                             if (cache == CACHE_WARM)
-                                beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r);
+                                beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters,
+                                                r + runs);
                             const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
                             if (state == 0) failedCalls += run.F.empty();
                             tables[state].add(cell, m, beem::scoreRun(c, run), run.milliseconds);
@@ -448,7 +449,7 @@ int main(int argc, char** argv) {
                 const auto prepare = [&](int m, int r) {
                     if (cache == CACHE_COLD) flushCaches();
                     if (cache == CACHE_WARM)
-                        beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r);
+                        beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r + runs);
                 };
                 for (int r = 0; r < runs; r++) {
                     const beem::TwoViewCase& c = scenes[(size_t)r];
@@ -521,7 +522,8 @@ int main(int argc, char** argv) {
        << "- Time: the estimator call alone (beem::runMethod), median over the runs (the upper one of "
           "an even count), in ms. In each run all methods work on the same scene one after the other, "
           "in an order drawn for that run (so that each method comes first, last and after each other one "
-          "about equally often), in this one process\n"
+          "about equally often; with the caches shared, that is all that balances their state), in this "
+          "one process\n"
        << "- Caches at each timed call (--cache): " << cacheStateText(cache);
     for (size_t state = 1; state < caches.size(); state++)
         md << "; the grid also ran " << cacheStateText(caches[state])
@@ -652,7 +654,8 @@ int main(int argc, char** argv) {
               "fit and P_in (prior), the four points of every keypoint (points), the search of Algorithm 1 "
               "with the scorer's set-up (search), the final rank-2 refit (refine), and the whole call; then "
               "USAC_DEFAULT's call on "
-              "the same scenes, run after BEEM's, and BEEM's search and refit together against it.\n\n"
+              "the same scenes, run after BEEM's, each call from the grid's first cache state, and BEEM's "
+              "search and refit together against it.\n\n"
               "| N | inlier rate | deg. share | input | prior | points | search | refine | total | "
               "USAC_DEFAULT | (search + refine) / USAC_DEFAULT |\n"
               "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
