@@ -146,6 +146,14 @@ void flushCaches() {
     flushSum = sum;
 }
 
+// Brings the caches to @p state before a timed call: the flush, or @p warmUp (the same method's
+// untimed call on another scene).
+template <typename WarmUp>
+void prepareCaches(CacheState state, WarmUp warmUp) {
+    if (state == CACHE_COLD) flushCaches();
+    if (state == CACHE_WARM) warmUp();
+}
+
 // The grid value nearest to the requested one, so that --plot-n=300 works with any --sizes.
 template <typename T>
 T nearest(const std::vector<T>& values, double wanted, bool logScale) {
@@ -360,10 +368,10 @@ int main(int argc, char** argv) {
                         const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
                         for (size_t k = 0; k < grid.methods.size(); k++) {
                             const int m = grid.methods[(size_t)order[k]];
-                            if (cache == CACHE_COLD) flushCaches();
-                            if (cache == CACHE_WARM)
+                            prepareCaches(cache, [&] {
                                 beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters,
                                                 r + runs);
+                            });
                             const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
                             if (state == 0) failedCalls += run.F.empty();
                             tables[state].add(cell, m, beem::scoreRun(c, run), run.milliseconds);
@@ -413,9 +421,8 @@ int main(int argc, char** argv) {
                             return m == kPointsOnly ? pointsOnlyRun(on, threshold, maxIters, seed)
                                                     : beem::runMethod(on, m, threshold, maxIters, seed);
                         };
-                        if (cache == CACHE_COLD) flushCaches();
                         // Warm: the set's next pair, or this one with another seed in a set of one.
-                        if (cache == CACHE_WARM) call(usable[(p + 1) % usable.size()], r + runs);
+                        prepareCaches(cache, [&] { call(usable[(p + 1) % usable.size()], r + runs); });
                         const beem::MethodRun run = call(c, r);
                         row.times[m].push_back(run.milliseconds);
                         row.accepted[m].push_back(run.mask.empty() ? 0 : countNonZero(run.mask));
@@ -447,9 +454,9 @@ int main(int argc, char** argv) {
                 for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
                 // The grid's cache state before each of the two timed calls.
                 const auto prepare = [&](int m, int r) {
-                    if (cache == CACHE_COLD) flushCaches();
-                    if (cache == CACHE_WARM)
+                    prepareCaches(cache, [&] {
                         beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r + runs);
+                    });
                 };
                 for (int r = 0; r < runs; r++) {
                     const beem::TwoViewCase& c = scenes[(size_t)r];
