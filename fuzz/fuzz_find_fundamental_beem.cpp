@@ -233,6 +233,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (in.remaining_bytes() > 0) p.countLocationsOnce = in.ConsumeBool();
     if (in.remaining_bytes() > 0) p.completeTwoPlanes = in.ConsumeBool();
     if (in.remaining_bytes() > 0) p.exploitUnlikelySupports = in.ConsumeBool();
+    if (in.remaining_bytes() > 0) p.skipChanceSupports = in.ConsumeBool();
 
     cv::Mat F, mask;
     cv::BEEMReport report;

@@ -37,6 +37,8 @@
 // 1879 of 1920).
 // --unlikely=0 turns BEEMParams::exploitUnlikelySupports off: with the same seeds, 18086 of 18240
 // successes against 18107 with it (repeated structure 1879 against 1896 of 1920).
+// --chance=0 turns BEEMParams::skipChanceSupports off: with the same seeds, 18108 of 18240 successes
+// either way, in 53.0 samples a search instead of 49.8 on the several-regions set at N = 1000.
 // --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
 // directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
 // per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
@@ -93,6 +95,7 @@ int main(int argc, char** argv) {
         "{parallax | -1 | BEEMParams::planeAndParallax (0 or 1; -1: its default)}"
         "{two-planes | -1 | BEEMParams::completeTwoPlanes (0 or 1; -1: its default)}"
         "{unlikely | -1 | BEEMParams::exploitUnlikelySupports (0 or 1; -1: its default)}"
+        "{chance | -1 | BEEMParams::skipChanceSupports (0 or 1; -1: its default)}"
         "{twins | 0 | share of the correspondences given a location twin (beem::addLocationTwins)}"
         "{locations | -1 | BEEMParams::countLocationsOnce (0 or 1; -1: its default)}"
         "{search-seed | 0 | added to each BEEMParams::randomSeed}"
@@ -111,6 +114,7 @@ int main(int argc, char** argv) {
     const int parallax = parser.get<int>("parallax");
     const int twoPlanes = parser.get<int>("two-planes");
     const int unlikely = parser.get<int>("unlikely");
+    const int chance = parser.get<int>("chance");
     const int searchSeed = parser.get<int>("search-seed");
     const double twins = parser.get<double>("twins");
     const int locations = parser.get<int>("locations");
@@ -140,6 +144,7 @@ int main(int argc, char** argv) {
         if (parallax >= 0) p.planeAndParallax = parallax != 0;
         if (twoPlanes >= 0) p.completeTwoPlanes = twoPlanes != 0;
         if (unlikely >= 0) p.exploitUnlikelySupports = unlikely != 0;
+        if (chance >= 0) p.skipChanceSupports = chance != 0;
         if (locations >= 0) p.countLocationsOnce = locations != 0;
         return p;
     };

@@ -890,6 +890,52 @@ TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
     }
 }
 
+TEST(BEEM_Estimator, chance_supports_are_not_exploited_before_confirmation) {
+    // BEEMParams::skipChanceSupports: until P_q = 1, a global hypothesis of 3-7 supporters whose P_om
+    // is under 0.9 is not exploited. Where even three supporters have P_om >= 0.9 (|C| up to about
+    // 330) the rule cannot act: the search must be the same with and without it.
+    const auto off = [](BEEMParams& p) { p.skipChanceSupports = false; };
+    const Ptr<OutlierSupportDistribution> pom = OutlierSupportDistribution::createDefault();
+    for (int s = 1; s <= 10; s++) {
+        const TwoViewCase c =
+            usableSubset(syntheticScene(SCENE_GENERAL, s <= 5 ? 0.1 : 0.2, 0.0, 300, 700 + s));
+        const std::string label = format("N = 300, seed %d", 700 + s);
+        ASSERT_GE(bestModelPom(*pom, 3, (int)c.ratios.size(), BEEMParams().outlierSupportLimit), 0.9)
+            << label << ": the rule could act here";
+        Mat F;
+        BEEMReport report;
+        expectSameSearch(c, s, off, label, F, report);
+        EXPECT_EQ(0, report.chanceSupports) << label;
+    }
+    // At N = 10000 and 10% inliers (|C| about 5000, where chance models have 3-9 supporters) the
+    // first samples' chance supports are skipped: every scene is solved as without the rule, with
+    // fewer exploitations in all, and with the rule off none is counted.
+    int skipped = 0, exploitations = 0, exploitationsWithout = 0;
+    for (int s = 1; s <= 8; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1, 0.0, 10000, 710 + s));
+        const std::string label = format("N = 10000, seed %d", 710 + s);
+        BEEMParams params, without;
+        params.randomSeed = without.randomSeed = s;
+        off(without);
+        Mat mask, maskWithout;
+        BEEMReport on, offReport;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, on);
+        const Mat Fw =
+            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, maskWithout, without, offReport);
+        ASSERT_FALSE(F.empty()) << label;
+        EXPECT_TRUE(isSuccess(c, mask)) << label;
+        EXPECT_TRUE(!Fw.empty() && isSuccess(c, maskWithout)) << label << ": not solved without the rule";
+        EXPECT_EQ(0, offReport.chanceSupports) << label;
+        skipped += on.chanceSupports;
+        exploitations += on.exploitations;
+        exploitationsWithout += offReport.exploitations;
+    }
+    std::printf("chance supports: %d skipped; exploitations %d with the rule, %d without\n", skipped,
+                exploitations, exploitationsWithout);
+    EXPECT_GT(skipped, 0) << "no chance support was skipped";
+    EXPECT_LT(exploitations, exploitationsWithout);
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 TEST(BEEM_API, bad_input_throws_naming_the_argument) {

@@ -35,6 +35,14 @@ const double kSameModelShare = 0.9;
 const double kUnlikelySupportPom = 0.99;
 const size_t kUnlikelySupportBest = 64;
 
+// BEEMParams::skipChanceSupports: the P_om under which a global hypothesis's support is one that
+// chance gives (more than one chance model in ten has as many supporters), and the largest support
+// the rule looks at (fewer than the eight-point minimum). On the training sets 0.8 and 0.9 gave
+// the same successes (18108 of 18240), 0.9 in fewer samples at N = 1000; 0.95, which P_om(3) at
+// |C| = 150 is under (0.949), 18100 (repeated structure at N = 300 7 fewer), and 0.99 18092.
+const double kChanceSupportPom = 0.9;
+const int kChanceSupportMax = 7;
+
 double sprtBadFraction(int n) {
     const double t = std::min(1.0, std::max(0.0, std::log10(n / 300.0)));
     return 0.5 + 0.15 * t;
@@ -228,6 +236,21 @@ Model BEEMSearch::run(BEEMReport& report) {
         chanceBelow = support;
         return false;
     };
+    // Whether a global hypothesis's support is one that chance gives (BEEMParams::
+    // skipChanceSupports): 3 to kChanceSupportMax members with P_om under kChanceSupportPom. P_om
+    // does not decrease with the support, so those supports are 3 up to a top, found at the first
+    // hypothesis that could be one (1-5 evaluations; at |C| <= 300 there is none: P_om(3) >= 0.91).
+    const bool skipChance = params_.skipChanceSupports && !pointSamples_;
+    int chanceTop = -1;  // the largest such support (2: none), once looked up
+    const auto chanceSupport = [&](size_t support) {
+        if (!skipChance || support < 3 || support > (size_t)kChanceSupportMax) return false;
+        if (chanceTop < 0) {
+            chanceTop = 2;
+            while (chanceTop < kChanceSupportMax && supportPom(chanceTop + 1) < kChanceSupportPom)
+                chanceTop++;
+        }
+        return (int)support <= chanceTop;
+    };
     int certain = 0;  // certainSupport, once looked up
     const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
     const bool parallax = !pointSamples_ && params_.planeAndParallax;
@@ -327,7 +350,11 @@ Model BEEMSearch::run(BEEMReport& report) {
         // sample (seven-point samples) only the largest support is considered, as before.
         const size_t raw = candidate.support.size();
         const bool largest = raw > stateBest;
-        if (raw > 0 && !sameModel && (largest || (unlikelyCounts && unlikelyByChance((int)raw)))) {
+        // Before S_best is confirmed, a global hypothesis whose support chance gives is not
+        // exploited, nor taken as the state's largest (BEEMParams::skipChanceSupports).
+        const bool chance = !local && !confirming && largest && chanceSupport(raw);
+        report.chanceSupports += chance;
+        if (raw > 0 && !sameModel && !chance && (largest || (unlikelyCounts && unlikelyByChance((int)raw)))) {
             stateBest = std::max(stateBest, raw);
             // A confirming hypothesis of S_best's own model has a small raw support (5-19 of the 297
             // inliers at |C| = 1500, 10% inliers), which its run grows back to S_best through sets

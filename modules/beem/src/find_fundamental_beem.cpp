@@ -35,6 +35,7 @@ BEEMParams::BEEMParams()
       planeAndParallax(true),
       completeTwoPlanes(true),
       exploitUnlikelySupports(true),
+      skipChanceSupports(true),
       countLocationsOnce(true),
       detector(beem::DETECTOR_SIFT) {}
 
@@ -53,6 +54,7 @@ BEEMReport::BEEMReport()
       localExplorations(0),
       exploitations(0),
       sprtRejections(0),
+      chanceSupports(0),
       estimatedInlierRate(0),
       priorScale(1),
       priorFitResidual(0),

@@ -30,14 +30,23 @@ double binomialCdf(int k, int n, double f) {
     if (f >= 1) return 0.0;
     const double logRatio = std::log(f) - std::log1p(-f);
     double logTerm = n * std::log1p(-f), largest = logTerm;
-    std::vector<double> logs(1, logTerm);
+    // The k + 1 log terms, on the stack for the small k of most calls (with a vector allocated each
+    // time, 0.6% more instructions a call at N = 300 and 10% inliers; the same values).
+    double small[64];
+    std::vector<double> large;
+    double* logs = small;
+    if (k + 1 > 64) {
+        large.resize((size_t)k + 1);
+        logs = large.data();
+    }
+    logs[0] = logTerm;
     for (int j = 0; j < k; j++) {
         logTerm += std::log((double)(n - j) / (j + 1)) + logRatio;
-        logs.push_back(logTerm);
+        logs[j + 1] = logTerm;
         largest = std::max(largest, logTerm);
     }
     double sum = 0;
-    for (double l : logs) sum += std::exp(l - largest);
+    for (int j = 0; j <= k; j++) sum += std::exp(logs[j] - largest);
     return std::min(1.0, std::exp(largest) * sum);
 }
 }  // namespace

@@ -332,6 +332,34 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         dominant plane, 0-3% at N = 100-300 and 10-20% inliers otherwise, none at N >= 1000 or at
         40-70% inliers; see @ref beem_method for its effect on the test sets. Default true. */
     CV_PROP_RW bool exploitUnlikelySupports;
+    /** @brief Until S_best is confirmed, does not exploit a global hypothesis whose support chance
+        gives.
+
+        Algorithm 1 exploits a global hypothesis whenever its support is the largest of the global
+        state. At large |C| the first samples' raw 2-SIFT supports are often those of chance
+        models, of three or four members, and each is still the largest so far: its exploitation
+        draws up to I_LO inner samples, each scored on all of C, and creeps up by a member or two
+        (at N = 10000 and 10% inliers, on one scene of the benchmark's ten, runs of 13 and 10
+        samples from supports of 3 and 4: the search took 53 samples, 26 with this rule). With
+        this on, before P_q = 1 a global hypothesis of 3-7 supporters (more than its own two, fewer
+        than the eight-point minimum) whose P_om is under 0.9 (more than one chance model in ten
+        has as many supporters) is neither exploited nor taken as the global state's largest
+        (BEEMReport::chanceSupports counts them). Up to |C| of about 330 P_om(3) is 0.9 or more,
+        and nothing changes. A support of two (P_om 0 at any |C|) is exploited as before: its run
+        is one refit, and at small |C| it pays (skipped too, the dominant-plane training set at
+        N = 100 took 104.7 samples a search instead of 89.3). 2-SIFT searches only. A change to
+        Algorithm 1, chosen on training data (`beem_search_training --scale=12`, search seeds 0,
+        7000, 13000 and 29000): 18108 of 18240 successes, as without it, in fewer samples at
+        N = 1000 (several regions 49.8 a search instead of 53.0); with a bar of 0.95 (which P_om(3)
+        at |C| = 150 is under) 18100, with 0.99 18092; the location twins (18088) and the prior's
+        real training pairs unchanged. On the benchmark's scenes (instructions a call, callgrind)
+        at 10% inliers: N = 10000 -32% (-24% with a dominant plane), N = 3000 -10% (+2%),
+        N = 1000 -2% (-3%); at 20%: N = 10000 -3% (-9%), N = 3000 -13% (+1%), N = 1000 -1% (-9%);
+        0-3% less at 40% and 70%, nothing at N <= 300. Of 160 searches of the benchmark's grid
+        (N = 100-3000, seeds 1-5) 16 draw other samples, most of them fewer, and none returns
+        another F or inlier count. See @ref beem_method for its effect on the test sets. Default
+        true. */
+    CV_PROP_RW bool skipChanceSupports;
     /** @brief Counts the correspondences at the same two keypoint locations once.
 
         SIFT gives a keypoint one copy per dominant orientation of its neighbourhood (another angle,
@@ -418,6 +446,7 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     CV_PROP_RW int localExplorations;       //!< local exploration samples
     CV_PROP_RW int exploitations;           //!< times the exploitation state was entered
     CV_PROP_RW int sprtRejections;          //!< hypotheses rejected early by the sequential test
+    CV_PROP_RW int chanceSupports;          //!< chance supports not exploited (skipChanceSupports)
     CV_PROP_RW double estimatedInlierRate;  //!< alpha-hat from the prior fit; -1 without ratios (no prior)
     CV_PROP_RW double priorScale;           //!< scale of the inlier ratio density (1 = as learned)
     CV_PROP_RW double priorFitResidual;     //!< RMS residual of the CDF fit
