@@ -12,6 +12,8 @@
 // 0.05. Real unrelated pairs mostly end before the search (BEEMReport::STOP_UNRELATED).
 // --parallax=0 turns BEEMParams::planeAndParallax off: its small supports are completed off their
 // plane, at a cost bounded by the candidates it counts.
+// --chance=0 turns BEEMParams::skipChanceSupports off (the paper's exploitation of every largest
+// global support, chance ones included).
 // Prints one Markdown table row per maxIterations: the CPU and wall time (medians of --runs calls,
 // each on one thread: the CPU time is what the call costs, whatever else the machine runs), the samples
 // drawn, the stop reason, and the peak resident memory above the scene's own.
@@ -73,6 +75,7 @@ int main(int argc, char** argv) {
         "{runs | 3 | calls per value (the median time is printed)}"
         "{unrelated | -1 | BEEMParams::unrelatedInlierRate (-1: its default)}"
         "{parallax | -1 | BEEMParams::planeAndParallax (0 or 1; -1: its default)}"
+        "{chance | -1 | BEEMParams::skipChanceSupports (0 or 1; -1: its default)}"
         "{seed | 1 | scene seed}";
     CommandLineParser parser(argc, argv, keys);
     parser.about("Time and peak memory of one findFundamentalMatBEEM call on a large synthetic scene.");
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
     const int runs = std::max(1, parser.get<int>("runs"));
     const double unrelated = parser.get<double>("unrelated");
     const int parallax = parser.get<int>("parallax");
+    const int chance = parser.get<int>("chance");
     std::vector<int> maxIters;
     std::stringstream list(parser.get<std::string>("max-iters"));
     for (std::string item; std::getline(list, item, ',');) maxIters.push_back(std::stoi(item));
@@ -105,6 +109,7 @@ int main(int argc, char** argv) {
         params.maxIterations = m;
         if (unrelated >= 0) params.unrelatedInlierRate = unrelated;
         if (parallax >= 0) params.planeAndParallax = parallax != 0;
+        if (chance >= 0) params.skipChanceSupports = chance != 0;
         std::vector<double> ms, cpu;
         BEEMReport report;
         Mat mask, F;
