@@ -277,6 +277,14 @@ beem::TwoViewCase cellScene(int n, double rate, double share, int r) {
 struct Grid {
     std::vector<int> sizes, methods;
     std::vector<double> rates, shares;
+
+    // f(n, rate, share, cellName) for every cell, in the report's order.
+    template <typename F>
+    void forEachCell(const F& f) const {
+        for (int n : sizes)
+            for (double rate : rates)
+                for (double share : shares) f(n, rate, share, cellName(n, rate, share));
+    }
 };
 
 }  // namespace
@@ -357,33 +365,29 @@ int main(int argc, char** argv) {
     int failedCalls = 0;  // runs that returned no model, under the first state
     for (size_t state = 0; state < caches.size(); state++) {
         const CacheState cache = caches[state];
-        for (int n : grid.sizes)
-            for (double rate : grid.rates)
-                for (double share : grid.shares) {
-                    const std::string cell = cellName(n, rate, share);
-                    std::vector<beem::TwoViewCase> scenes;
-                    for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
-                    for (int r = 0; r < runs; r++) {
-                        const beem::TwoViewCase& c = scenes[(size_t)r];
-                        const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
-                        for (size_t k = 0; k < grid.methods.size(); k++) {
-                            const int m = grid.methods[(size_t)order[k]];
-                            prepareCaches(cache, [&] {
-                                beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters,
-                                                r + runs);
-                            });
-                            const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
-                            if (state == 0) failedCalls += run.F.empty();
-                            tables[state].add(cell, m, beem::scoreRun(c, run), run.milliseconds);
-                        }
-                    }
-                    std::fprintf(stderr, "%-6s %-32s", cacheStateName(cache), cell.c_str());
-                    for (int m : grid.methods)
-                        std::fprintf(stderr, " %s %s ms %.0f%%", beem::methodName(m).c_str(),
-                                     formatMs(tables[state].medianMilliseconds(cell, m)).c_str(),
-                                     100 * tables[state].successRate(cell, m));
-                    std::fprintf(stderr, "\n");
+        grid.forEachCell([&](int n, double rate, double share, const std::string& cell) {
+            std::vector<beem::TwoViewCase> scenes;
+            for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
+            for (int r = 0; r < runs; r++) {
+                const beem::TwoViewCase& c = scenes[(size_t)r];
+                const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
+                for (size_t k = 0; k < grid.methods.size(); k++) {
+                    const int m = grid.methods[(size_t)order[k]];
+                    prepareCaches(cache, [&] {
+                        beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r + runs);
+                    });
+                    const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
+                    if (state == 0) failedCalls += run.F.empty();
+                    tables[state].add(cell, m, beem::scoreRun(c, run), run.milliseconds);
                 }
+            }
+            std::fprintf(stderr, "%-6s %-32s", cacheStateName(cache), cell.c_str());
+            for (int m : grid.methods)
+                std::fprintf(stderr, " %s %s ms %.0f%%", beem::methodName(m).c_str(),
+                             formatMs(tables[state].medianMilliseconds(cell, m)).c_str(),
+                             100 * tables[state].successRate(cell, m));
+            std::fprintf(stderr, "\n");
+        });
     }
     const beem::EvaluationTable& table = tables[0];
     const CacheState cache = caches[0];
@@ -552,25 +556,22 @@ int main(int argc, char** argv) {
         csv.open(outCsv);
         csv << "n,inlier_rate,degenerate_share,method,runs,median_ms,success_rate\n";
     }
-    for (int n : grid.sizes)
-        for (double rate : grid.rates)
-            for (double share : grid.shares) {
-                const std::string cell = cellName(n, rate, share);
-                md << "| " << n << " | " << rate << " | " << share << " |";
-                for (int m : grid.methods) {
-                    const double ms = table.medianMilliseconds(cell, m), success = table.successRate(cell, m);
-                    md << " " << formatMs(ms) << " (" << std::lround(100 * success) << "%) |";
-                    if (csv.is_open())
-                        csv << n << "," << rate << "," << share << "," << beem::methodName(m) << "," << runs
-                            << "," << ms << "," << success << "\n";
-                }
-                if (withRatio)
-                    md << " "
-                       << formatRatio(table.medianMilliseconds(cell, beem::METHOD_BEEM),
-                                      table.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT))
-                       << " |";
-                md << "\n";
-            }
+    grid.forEachCell([&](int n, double rate, double share, const std::string& cell) {
+        md << "| " << n << " | " << rate << " | " << share << " |";
+        for (int m : grid.methods) {
+            const double ms = table.medianMilliseconds(cell, m), success = table.successRate(cell, m);
+            md << " " << formatMs(ms) << " (" << std::lround(100 * success) << "%) |";
+            if (csv.is_open())
+                csv << n << "," << rate << "," << share << "," << beem::methodName(m) << "," << runs << ","
+                    << ms << "," << success << "\n";
+        }
+        if (withRatio)
+            md << " "
+               << formatRatio(table.medianMilliseconds(cell, beem::METHOD_BEEM),
+                              table.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT))
+               << " |";
+        md << "\n";
+    });
 
     // The time ratios under every cache state: how far the comparison depends on them.
     const bool withProsac = has(beem::METHOD_USAC_PROSAC);
@@ -586,23 +587,18 @@ int main(int argc, char** argv) {
         for (size_t state = 0; state < caches.size(); state++)
             md << (withProsac ? " ---: | ---: |" : " ---: |");
         md << "\n";
-        for (int n : grid.sizes)
-            for (double rate : grid.rates)
-                for (double share : grid.shares) {
-                    const std::string cell = cellName(n, rate, share);
-                    md << "| " << n << " | " << rate << " | " << share << " |";
-                    for (const beem::EvaluationTable& t : tables) {
-                        const double beemMs = t.medianMilliseconds(cell, beem::METHOD_BEEM);
-                        md << " "
-                           << formatRatio(beemMs, t.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT))
-                           << " |";
-                        if (withProsac)
-                            md << " "
-                               << formatRatio(beemMs, t.medianMilliseconds(cell, beem::METHOD_USAC_PROSAC))
-                               << " |";
-                    }
-                    md << "\n";
-                }
+        grid.forEachCell([&](int n, double rate, double share, const std::string& cell) {
+            md << "| " << n << " | " << rate << " | " << share << " |";
+            for (const beem::EvaluationTable& t : tables) {
+                const double beemMs = t.medianMilliseconds(cell, beem::METHOD_BEEM);
+                md << " " << formatRatio(beemMs, t.medianMilliseconds(cell, beem::METHOD_USAC_DEFAULT))
+                   << " |";
+                if (withProsac)
+                    md << " " << formatRatio(beemMs, t.medianMilliseconds(cell, beem::METHOD_USAC_PROSAC))
+                       << " |";
+            }
+            md << "\n";
+        });
     }
 
     if (!realRows.empty()) {
