@@ -911,24 +911,18 @@ TEST(BEEM_Estimator, chance_supports_are_not_exploited_before_confirmation) {
     // first samples' chance supports are skipped: every scene is solved as without the rule, with
     // fewer exploitations in all, and with the rule off none is counted.
     int skipped = 0, exploitations = 0, exploitationsWithout = 0;
+    BEEMParams without;
+    off(without);
     for (int s = 1; s <= 8; s++) {
         const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1, 0.0, 10000, 710 + s));
         const std::string label = format("N = 10000, seed %d", 710 + s);
-        BEEMParams params, without;
-        params.randomSeed = without.randomSeed = s;
-        off(without);
-        Mat mask, maskWithout;
-        BEEMReport on, offReport;
-        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, on);
-        const Mat Fw =
-            findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, maskWithout, without, offReport);
-        ASSERT_FALSE(F.empty()) << label;
-        EXPECT_TRUE(isSuccess(c, mask)) << label;
-        EXPECT_TRUE(!Fw.empty() && isSuccess(c, maskWithout)) << label << ": not solved without the rule";
-        EXPECT_EQ(0, offReport.chanceSupports) << label;
-        skipped += on.chanceSupports;
-        exploitations += on.exploitations;
-        exploitationsWithout += offReport.exploitations;
+        const OnAndOff r = estimateOnAndOff(c, BEEMParams(), without, s);
+        EXPECT_TRUE(r.successOn) << label;
+        EXPECT_TRUE(r.successOff) << label << ": not solved without the rule";
+        EXPECT_EQ(0, r.off.chanceSupports) << label;
+        skipped += r.on.chanceSupports;
+        exploitations += r.on.exploitations;
+        exploitationsWithout += r.off.exploitations;
     }
     std::printf("chance supports: %d skipped; exploitations %d with the rule, %d without\n", skipped,
                 exploitations, exploitationsWithout);
