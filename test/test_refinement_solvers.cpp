@@ -2,18 +2,21 @@
 //
 // The solvers that the final refinement tries on small supports: the seven-point algorithm on
 // n >= 7 pairs (fundamentalPencil: the rank-2 members of the two-dimensional least-squares null
-// space), and plane and parallax (the homographies, and F = [e']_x H).
+// space), and plane and parallax (the homographies, and F = [e']_x H); and the eight-point fit of a
+// support that the refinement takes from the search's moments (SupportMoments::ownFit).
 #include "test_precomp.hpp"
 
 // The solvers are internal to the library (their symbols are hidden): their sources are compiled
 // into the test.
 #include <Eigen/SVD>
 
+#include "../src/fundamental_8pt.cpp"
 #include "../src/fundamental_pencil.cpp"
 #include "../src/fundamental_plane_parallax.cpp"
 #include "../src/homography_solvers.cpp"
 #include "../src/null_space.cpp"
 #include "../src/plane_parallax.cpp"
+#include "../src/support_moments.cpp"
 
 namespace opencv_test {
 namespace {
@@ -306,6 +309,52 @@ TEST(BEEM_Solvers, support_plane_and_parallax_model_find_the_plane_and_the_true_
             EXPECT_TRUE(held(G, i)) << "trial " << trial << ", plane member " << i;
     }
     EXPECT_GE(solved, trials / 2) << "too few rigs with two points off the plane for the test to tell";
+}
+
+TEST(BEEM_Solvers, support_moments_fit_is_the_eight_point_fit_of_the_set_they_moved_to) {
+    // The moments start from one set and move to another that shares part of it (as exploitation's
+    // re-fits do); their own fit is then the normalized eight-point fit on the centres of the second
+    // set, though the sums were taken in the first set's normalization. On 1 px noise the algebraic
+    // least squares depends on the normalization: the fit in the first set's frame is further off,
+    // which the second check shows (so that the first can tell the two apart).
+    RNG rng(47);
+    const double threshold = 1.5;
+    for (int trial = 0; trial < 10; trial++) {
+        std::vector<PointPair> pairs;
+        makeRig(rng, 200, 200, 1.0, pairs);
+        std::vector<beem::detail::SiftCorrespondence> corr;
+        for (const PointPair& p : pairs) corr.push_back(pointCorrespondence(p, threshold));
+        // The first set a cluster (the points with x1 below its median), the second a random half of
+        // all, with some of the first.
+        std::vector<int> first, second, all(200);
+        for (int i = 0; i < 200; i++) all[i] = i;
+        std::vector<double> xs;
+        for (const PointPair& p : pairs) xs.push_back(p[0]);
+        std::nth_element(xs.begin(), xs.begin() + 100, xs.end());
+        for (int i = 0; i < 200; i++) {
+            if (pairs[i][0] < xs[100]) first.push_back(i);
+            if (rng.uniform(0.0, 1.0) < 0.5) second.push_back(i);
+        }
+        beem::detail::SupportMoments moments;
+        moments.reset(corr, first);
+        moments.moveTo(corr, second);
+        ASSERT_TRUE(moments.valid());
+        Eigen::Matrix3d own, direct, inFirstFrame;
+        ASSERT_EQ(1, moments.ownFit(own)) << "trial " << trial;
+        std::vector<PointPair> centres;
+        for (int i : second) centres.push_back(pairs[i]);
+        ASSERT_EQ(1,
+                  beem::detail::fundamental8pt(centres.data(), nullptr, (int)centres.size(), true, direct));
+        ASSERT_EQ(1,
+                  beem::detail::fundamentalFromNormalMatrix(moments.normalMatrix(), moments.normalization1(),
+                                                            moments.normalization2(), true, inFirstFrame));
+        Matx33d d;
+        for (int r = 0; r < 3; r++)
+            for (int c = 0; c < 3; c++) d(r, c) = direct(r, c);
+        EXPECT_LT(distanceUpToScale(own, d), 1e-9) << "trial " << trial;
+        EXPECT_GT(distanceUpToScale(inFirstFrame, d), 1e-6) << "trial " << trial;
+        EXPECT_LT(rankDeficiency(own), 1e-9);
+    }
 }
 
 }  // namespace

@@ -115,7 +115,10 @@ BEEMSearch::BEEMSearch(const std::vector<SiftCorrespondence>& corr,
       pointSamples_(pointSamples),
       sampleSize_(pointSamples ? 7 : 2),
       scorer_(corr, params.threshold, pointSamples, scorerStorage),
-      degeneracy_(corr, params.threshold, [this](int support) { return supportPom(support); }) {}
+      degeneracy_(corr, params.threshold, [this](int support) { return supportPom(support); }),
+      exploitation_(corr, scorer_, params.maxInnerSample, params.maxNoImprovement, params.exploitSetsOnce,
+                    params.exploitationRestartGain, pointSamples, params.exploitationSettledSamples,
+                    &degeneracy_) {}
 
 double BEEMSearch::supportPom(int support) const {
     const int n = (int)corr_.size();
@@ -177,9 +180,6 @@ Model BEEMSearch::run(BEEMReport& report) {
     for (int i = 0; i < n; i++) everyone[i] = i;
     all_.reset(everyone, pin_);
 
-    Exploitation exploitation(corr_, scorer_, params_.maxInnerSample, params_.maxNoImprovement,
-                              params_.exploitSetsOnce, params_.exploitationRestartGain, pointSamples_,
-                              params_.exploitationSettledSamples, &degeneracy_);
     BEEMTermination termination(n);
     Model best, candidate;
     std::vector<int> sample, members;
@@ -214,7 +214,7 @@ Model BEEMSearch::run(BEEMReport& report) {
     // when it has grown past S_best.
     const auto exploit = [&](const std::vector<int>* stopInside) {
         report.exploitations++;
-        exploitation.run(candidate, rng, report.iterations, params_.maxIterations, stopInside);
+        exploitation_.run(candidate, rng, report.iterations, params_.maxIterations, stopInside);
         if (candidate.support.size() <= best.support.size()) return false;
         best = candidate;
         bestUpdated(best);

@@ -33,8 +33,13 @@ public:
     BEEMSearch(const std::vector<SiftCorrespondence>& corr, const std::vector<double>& inlierProbability,
                const BEEMParams& params, const OutlierSupportDistribution& pom, bool pointSamples = false,
                std::vector<float>* scorerStorage = nullptr);
-    /** Returns the best model; fills the search fields of @p report. */
+    /** Returns the best model; fills the search fields of @p report. Once per search. */
     Model run(BEEMReport& report);
+    /** After run(): the least-squares fit of the centres of @p support (Exploitation::supportFit),
+        for the final refinement. */
+    bool supportFit(const std::vector<int>& support, Eigen::Matrix3d& F) {
+        return exploitation_.supportFit(support, F);
+    }
 
 private:
     void bestUpdated(const Model& best);
@@ -58,6 +63,7 @@ private:
     const int sampleSize_;  // of global exploration: 2 (2-SIFT) or 7 (seven-point)
     SupportScorer scorer_;
     SupportDegeneracy degeneracy_;
+    Exploitation exploitation_;
     WeightedSampler all_, best_, outside_;
     std::vector<int> outsideByProbability_;  // C \ S_best in decreasing P_in
     size_t nextOutside_ = 0;

@@ -75,10 +75,6 @@ double weightedPass(const std::vector<SiftCorrespondence>& corr, const Eigen::Ma
     return cost;
 }
 
-// A support from which the centres alone give a well-posed fit, when it is not degenerate: eight
-// times the eight-point minimum.
-const size_t kWellPosedSupport = 64;
-
 // The supports whose refinement also tries the pencil of their four points (below): twice the
 // eight-point minimum. Measured with whole fits from the first sample (kWholeFitAfter 0), on the
 // training sets (beem_search_training, four search seeds) and on the N = 100 scenes of seeds
@@ -115,7 +111,8 @@ Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
 
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
-                      Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints, bool planeParallax) {
+                      Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints, bool planeParallax,
+                      const Eigen::Matrix3d* supportFit) {
     const double thr2 = threshold * threshold;
     // The four points of each member pin down F where the centres alone cannot (a small or
     // clustered support); a large support that spans the scene does not need them, and with four
@@ -152,8 +149,14 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
         std::swap(moments, nextMoments);
         haveMoments = true;
     };
+    // The same fit from the search's moments where it gives one (SupportMoments::ownFit): the fit on
+    // |S_best| centres was 4% of a call at N = 1000 and 70% inliers, 6% at N = 3000. Over 160
+    // searches of the benchmark's grid (N = 100-3000, seeds 1-5) the same inliers and F within a
+    // relative 2e-12.
     Eigen::Matrix3d fitted;
-    if (support.size() >= 8 && fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1)
+    if (supportFit)
+        keepIfCheaper(*supportFit);
+    else if (support.size() >= 8 && fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1)
         keepIfCheaper(fitted);
     if (fourPointFit) {
         pts.clear();

@@ -12,6 +12,10 @@ namespace cv {
 namespace beem {
 namespace detail {
 
+/** A support from which the centres alone give a well-posed fit, when it is not degenerate: eight
+    times the eight-point minimum. */
+const size_t kWellPosedSupport = 64;
+
 /** The returned model. Three rank-2 starts: the search's model projected to rank 2, the
     normalized eight-point fit on the centres of @p support, and the fit on all four points of each
     member (the only well-posed one when the support is small or clustered, as it is at low inlier
@@ -23,12 +27,14 @@ namespace detail {
     they stop when a round does not lower the cost, or lowers it by less than a relative 1e-4.
     With @p siftPoints, a support of fewer than 16 members also tries the rank-2 members of its
     four points' pencil (fundamentalPencil) and, with @p planeParallax, the plane-and-parallax
-    model of its plane (plane_parallax.hpp). Returns false when no rank-2 model could be fitted. @p inliers:
-   indices into @p corr. */
+    model of its plane (plane_parallax.hpp). @p supportFit, when given, is the eight-point fit on the
+    centres of @p support as the search computed it (in the normalization of its re-fits), used
+    instead of fitting it again. Returns false when no rank-2 model could be fitted. @p inliers:
+    indices into @p corr. */
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
                       Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints = true,
-                      bool planeParallax = true);
+                      bool planeParallax = true, const Eigen::Matrix3d* supportFit = nullptr);
 
 }  // namespace detail
 }  // namespace beem

@@ -407,13 +407,20 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
                                         &beem::detail::callWorkspace().scorerStorage);
         const beem::detail::Model best = search.run(report);
         report.searchTime = lap();
-        Eigen::Matrix3d Fe;
+        Eigen::Matrix3d Fe, supportFit;
         // A model confirmed by fewer inliers than the eight-point minimum is not determined by its
         // support; at small |C| the fraction limit of P_om admits such chance models.
-        if (report.modelQuality >= params.confidence && best.support.size() >= 2 &&
+        const bool refine = report.modelQuality >= params.confidence && best.support.size() >= 2;
+        // The search's fit of S_best's centres, which the refinement would otherwise compute again
+        // (below kWellPosedSupport that fit is cheap, and moving the search's moments to S_best can
+        // cost more: at N = 300 and 10% inliers with a plane, 0.5% of a call).
+        const bool haveSupportFit = refine && best.support.size() >= beem::detail::kWellPosedSupport &&
+                                    search.supportFit(best.support, supportFit);
+        if (refine &&
             beem::detail::refineFinalModel(corr, best.F, best.support, !report.degenerateSupport,
                                            params.threshold, params.refineIterations, Fe, inliers,
-                                           !pointSamples, params.planeAndParallax) &&
+                                           !pointSamples, params.planeAndParallax,
+                                           haveSupportFit ? &supportFit : nullptr) &&
             inliers.size() >= kMinimumInliers) {
             F.create(3, 3, CV_64F);
             for (int r = 0; r < 3; r++)

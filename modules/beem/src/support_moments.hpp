@@ -31,6 +31,11 @@ public:
     /** Moves to another support set, increasing indices too. */
     void moveTo(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support);
 
+    /** The normalized eight-point fit on the centres of the current set (rank 2), as fundamental8pt
+        fits them: in the set's own normalization (Hartley's), which the sums give, and to which the
+        normal matrix moves exactly. Returns the number of models (0 or 1). */
+    int ownFit(Eigen::Matrix3d& F) const;
+
     bool valid() const { return valid_; }
     Matrix9d normalMatrix() const { return moments_.normalMatrix(); }
     const Normalization& normalization1() const { return t1_; }
