@@ -339,7 +339,8 @@ TEST(BEEM_Solvers, support_moments_fit_is_the_eight_point_fit_of_the_set_they_mo
         moments.reset(corr, first);
         moments.moveTo(corr, second);
         ASSERT_TRUE(moments.valid());
-        Eigen::Matrix3d own, direct, inFirstFrame;
+        beem::detail::CentresFit own;
+        Eigen::Matrix3d direct, inFirstFrame;
         ASSERT_EQ(1, moments.ownFit(own)) << "trial " << trial;
         std::vector<PointPair> centres;
         for (int i : second) centres.push_back(pairs[i]);
@@ -351,9 +352,19 @@ TEST(BEEM_Solvers, support_moments_fit_is_the_eight_point_fit_of_the_set_they_mo
         Matx33d d;
         for (int r = 0; r < 3; r++)
             for (int c = 0; c < 3; c++) d(r, c) = direct(r, c);
-        EXPECT_LT(distanceUpToScale(own, d), 1e-9) << "trial " << trial;
+        EXPECT_LT(distanceUpToScale(own.F, d), 1e-9) << "trial " << trial;
         EXPECT_GT(distanceUpToScale(inFirstFrame, d), 1e-6) << "trial " << trial;
-        EXPECT_LT(rankDeficiency(own), 1e-9);
+        EXPECT_LT(rankDeficiency(own.F), 1e-9);
+        // And the normalization is the second set's own (Hartley's), as fundamental8pt's.
+        beem::detail::Normalization t1, t2;
+        ASSERT_TRUE(
+            beem::detail::computeNormalizations(centres.data(), nullptr, (int)centres.size(), t1, t2));
+        EXPECT_NEAR(t1.cx, own.t1.cx, 1e-9);
+        EXPECT_NEAR(t1.cy, own.t1.cy, 1e-9);
+        EXPECT_NEAR(t1.s, own.t1.s, 1e-12);
+        EXPECT_NEAR(t2.cx, own.t2.cx, 1e-9);
+        EXPECT_NEAR(t2.cy, own.t2.cy, 1e-9);
+        EXPECT_NEAR(t2.s, own.t2.s, 1e-12);
     }
 }
 

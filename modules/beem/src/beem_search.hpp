@@ -37,8 +37,8 @@ public:
     Model run(BEEMReport& report);
     /** After run(): the least-squares fit of the centres of @p support (Exploitation::supportFit),
         for the final refinement. */
-    bool supportFit(const std::vector<int>& support, Eigen::Matrix3d& F) {
-        return exploitation_.supportFit(support, F);
+    bool supportFit(const std::vector<int>& support, CentresFit& fit) {
+        return exploitation_.supportFit(support, fit);
     }
 
 private:

@@ -112,7 +112,7 @@ Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
                       Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints, bool planeParallax,
-                      const Eigen::Matrix3d* supportFit) {
+                      const CentresFit* supportFit) {
     const double thr2 = threshold * threshold;
     // The four points of each member pin down F where the centres alone cannot (a small or
     // clustered support); a large support that spans the scene does not need them, and with four
@@ -121,11 +121,18 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     // Sized once for the largest fit: at |C| = 8261 the buffers grown by push_back were a quarter
     // of a call's fresh memory, whose first touch (page faults) costs more time than the arithmetic.
     std::vector<PointPair> pts;
-    pts.reserve(fourPointFit ? 4 * support.size() : support.size());
-    for (int i : support) pts.emplace_back(corr[i].x1(0), corr[i].y1(0), corr[i].x2(0), corr[i].y2(0));
-    // The rounds of least squares share the normalization of the search's support.
+    pts.reserve(fourPointFit ? 4 * support.size() : supportFit ? 0 : support.size());
+    // The rounds of least squares share the normalization of the search's support (given with its
+    // fit, or computed here).
     Normalization t1, t2;
-    const bool normalized = computeNormalizations(pts.data(), nullptr, (int)pts.size(), t1, t2);
+    bool normalized = true;
+    if (supportFit) {
+        t1 = supportFit->t1;
+        t2 = supportFit->t2;
+    } else {
+        for (int i : support) pts.emplace_back(corr[i].x1(0), corr[i].y1(0), corr[i].x2(0), corr[i].y2(0));
+        normalized = computeNormalizations(pts.data(), nullptr, (int)pts.size(), t1, t2);
+    }
 
     F = rank2(start);
     // A well-posed support's own least-squares fit is the start without a comparison with the
@@ -155,7 +162,7 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     // relative 2e-12.
     Eigen::Matrix3d fitted;
     if (supportFit)
-        keepIfCheaper(*supportFit);
+        keepIfCheaper(supportFit->F);
     else if (support.size() >= 8 && fundamental8pt(pts.data(), nullptr, (int)pts.size(), true, fitted) == 1)
         keepIfCheaper(fitted);
     if (fourPointFit) {

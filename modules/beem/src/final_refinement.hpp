@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fundamental_solvers.hpp"
+#include "support_moments.hpp"
 #include "two_sift_points.hpp"
 
 namespace cv {
@@ -28,13 +29,13 @@ const size_t kWellPosedSupport = 64;
     With @p siftPoints, a support of fewer than 16 members also tries the rank-2 members of its
     four points' pencil (fundamentalPencil) and, with @p planeParallax, the plane-and-parallax
     model of its plane (plane_parallax.hpp). @p supportFit, when given, is the eight-point fit on the
-    centres of @p support as the search computed it (in the normalization of its re-fits), used
-    instead of fitting it again. Returns false when no rank-2 model could be fitted. @p inliers:
-    indices into @p corr. */
+    centres of @p support and their normalization, as the search computed them
+    (SupportMoments::ownFit), used instead of computing them again. Returns false when no rank-2 model could
+   be fitted. @p inliers: indices into @p corr. */
 bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::Matrix3d& start,
                       const std::vector<int>& support, bool wellSpread, double threshold, int iterations,
                       Eigen::Matrix3d& F, std::vector<int>& inliers, bool siftPoints = true,
-                      bool planeParallax = true, const Eigen::Matrix3d* supportFit = nullptr);
+                      bool planeParallax = true, const CentresFit* supportFit = nullptr);
 
 }  // namespace detail
 }  // namespace beem

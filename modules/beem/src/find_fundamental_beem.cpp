@@ -407,7 +407,8 @@ Mat estimate(const std::vector<beem::detail::SiftCorrespondence>& corr, const st
                                         &beem::detail::callWorkspace().scorerStorage);
         const beem::detail::Model best = search.run(report);
         report.searchTime = lap();
-        Eigen::Matrix3d Fe, supportFit;
+        Eigen::Matrix3d Fe;
+        beem::detail::CentresFit supportFit;
         // A model confirmed by fewer inliers than the eight-point minimum is not determined by its
         // support; at small |C| the fraction limit of P_om admits such chance models.
         const bool refine = report.modelQuality >= params.confidence && best.support.size() >= 2;

@@ -26,7 +26,7 @@ void SupportMoments::reset(const std::vector<SiftCorrespondence>& corr, const st
     if (valid_) recompute(corr);
 }
 
-int SupportMoments::ownFit(Eigen::Matrix3d& F) const {
+int SupportMoments::ownFit(CentresFit& fit) const {
     if (!valid_ || members_.size() < 8) return 0;
     const Matrix9d M = moments_.normalMatrix();
     // Entry 3 r + c of the monomials is x2_r x1_c (x = (u, v, 1) in the normalized frame): with the
@@ -34,7 +34,7 @@ int SupportMoments::ownFit(Eigen::Matrix3d& F) const {
     const double n = M(8, 8);
     const int uAt[2] = {6, 2}, vAt[2] = {7, 5};
     const Normalization* from[2] = {&t1_, &t2_};
-    Normalization to[2];
+    Normalization* to[2] = {&fit.t1, &fit.t2};
     Eigen::Matrix3d A[2];  // from this frame to the set's own, per view
     for (int v = 0; v < 2; v++) {
         const double cu = M(uAt[v], 8) / n, cv = M(vAt[v], 8) / n;
@@ -42,9 +42,9 @@ int SupportMoments::ownFit(Eigen::Matrix3d& F) const {
         const double s = from[v]->s;
         if (!(d / (s * s) > 1e-24)) return 0;  // computeNormalizations's test, in pixels
         const double k = std::sqrt(2.0 / d);
-        to[v].cx = from[v]->cx + cu / s;
-        to[v].cy = from[v]->cy + cv / s;
-        to[v].s = s * k;
+        to[v]->cx = from[v]->cx + cu / s;
+        to[v]->cy = from[v]->cy + cv / s;
+        to[v]->s = s * k;
         A[v] << k, 0, -k * cu, 0, k, -k * cv, 0, 0, 1;
     }
     // The monomials move by A2 (x) A1, the normal matrix by it on both sides.
@@ -53,7 +53,7 @@ int SupportMoments::ownFit(Eigen::Matrix3d& F) const {
         for (int c = 0; c < 3; c++)
             for (int r2 = 0; r2 < 3; r2++)
                 for (int c2 = 0; c2 < 3; c2++) T(3 * r + c, 3 * r2 + c2) = A[1](r, r2) * A[0](c, c2);
-    return fundamentalFromNormalMatrix(T * M * T.transpose(), to[0], to[1], true, F);
+    return fundamentalFromNormalMatrix(T * M * T.transpose(), fit.t1, fit.t2, true, fit.F);
 }
 
 void SupportMoments::moveTo(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& support) {

@@ -18,6 +18,13 @@ inline void addCentre(EpipolarMoments& moments, const SiftCorrespondence& c, con
                 (c.y2(0) - t2.cy) * t2.s, weight);
 }
 
+/** An eight-point fit on the centres of a set and the normalization it was fitted in (Hartley's,
+    of those centres). */
+struct CentresFit {
+    Eigen::Matrix3d F;
+    Normalization t1, t2;
+};
+
 /** The normal matrix of the eight-point fit on the centres of a support set, kept up to date as
     the set changes. The supports that exploitation re-fits differ from each other by a few
     correspondences out of |S|, so moving from one to the next costs O(changes) instead of
@@ -34,7 +41,7 @@ public:
     /** The normalized eight-point fit on the centres of the current set (rank 2), as fundamental8pt
         fits them: in the set's own normalization (Hartley's), which the sums give, and to which the
         normal matrix moves exactly. Returns the number of models (0 or 1). */
-    int ownFit(Eigen::Matrix3d& F) const;
+    int ownFit(CentresFit& fit) const;
 
     bool valid() const { return valid_; }
     Matrix9d normalMatrix() const { return moments_.normalMatrix(); }
