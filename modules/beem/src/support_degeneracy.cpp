@@ -75,19 +75,33 @@ bool homographyFromFour(const NormalizedCentres& p, const int idx[4], Eigen::Mat
 bool homographyFromMany(const NormalizedCentres& p, const std::vector<int>& idx,
                         Eigen::Matrix<double, 9, 1>& h) {
     if (idx.size() < 4) return false;
-    Eigen::Matrix<double, 9, 9> M = Eigen::Matrix<double, 9, 9>::Zero();
-    Eigen::Matrix<double, 9, 1> r1, r2;
+    // The rows of point (x, y) -> (u, v) are (a, 0, -u a) and (0, a, -v a) with a = (x, y, 1), so
+    // the normal matrix is made of four weighted sums of a a^T (weights 1, -u, -v, u^2 + v^2), six
+    // entries each: 24 sums a point instead of two rank-one updates of the 9 x 9 matrix (those were
+    // most of a degeneracy assessment at N = 300, 70% inliers with a plane).
+    double s[4][6] = {};  // per weight: xx, xy, x, yy, y, 1
     for (int j : idx) {
         const double x = p.x1[j], y = p.y1[j], u = p.x2[j], v = p.y2[j];
-        r1 << x, y, 1, 0, 0, 0, -u * x, -u * y, -u;
-        r2 << 0, 0, 0, x, y, 1, -v * x, -v * y, -v;
-        M.selfadjointView<Eigen::Lower>().rankUpdate(r1);
-        M.selfadjointView<Eigen::Lower>().rankUpdate(r2);
+        const double a[6] = {x * x, x * y, x, y * y, y, 1.0};
+        const double w[4] = {1.0, -u, -v, u * u + v * v};
+        for (int k = 0; k < 4; k++)
+            for (int e = 0; e < 6; e++) s[k][e] += w[k] * a[e];
     }
+    const auto block = [&](int k) {
+        Eigen::Matrix3d B;
+        B << s[k][0], s[k][1], s[k][2], s[k][1], s[k][3], s[k][4], s[k][2], s[k][4], s[k][5];
+        return B;
+    };
+    Eigen::Matrix<double, 9, 9> M = Eigen::Matrix<double, 9, 9>::Zero();
+    M.block<3, 3>(0, 0) = M.block<3, 3>(3, 3) = block(0);
+    M.block<3, 3>(0, 6) = block(1);
+    M.block<3, 3>(3, 6) = block(2);
+    M.block<3, 3>(6, 0) = block(1);
+    M.block<3, 3>(6, 3) = block(2);
+    M.block<3, 3>(6, 6) = block(3);
     // The smallest eigenvector, as the eight-point fits find theirs (a fraction of the cost of an
     // eigensolver); false when it is not unique.
-    const Eigen::Matrix<double, 9, 9> full = M.selfadjointView<Eigen::Lower>();
-    return nullSpace(full, 1, &h) && h.allFinite();
+    return nullSpace(M, 1, &h) && h.allFinite();
 }
 
 // Whether h maps correspondence j from view 1 to within sqrt(thr2) of view 2 (normalized units):
