@@ -281,6 +281,20 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
             best = std::max(best, held);
         }
     }
+    // The best of them is fitted again on its inliers while that holds more: once only, it missed
+    // the plane of an all-planar S_best in 2 of 100 searches (N = 600, 40% inliers, scene seeds
+    // 900000-900099: a sample of four close points, whose fit held three quarters of the plane);
+    // fitted again until it holds no more, in none.
+    while (best > 0 && best < (size_t)m) {
+        homographyInliers(p, plane, inliers);
+        Eigen::Matrix<double, 9, 1> h;
+        if (!homographyFromMany(p, inliers, h)) break;
+        const HomographyTest refitted = homographyTest(h, thr2);
+        const size_t held = homographyInlierCount(p, refitted);
+        if (held <= best) break;
+        best = held;
+        plane = refitted;
+    }
     if (off && best > 0)
         for (int j = 0; j < m; j++)
             if (!plane(p.x1[j], p.y1[j], p.x2[j], p.y2[j])) off->push_back(members[j]);
