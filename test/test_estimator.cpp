@@ -617,6 +617,25 @@ TEST(BEEM_Estimator, degeneracy_is_reported) {
     }
 }
 
+TEST(BEEM_Estimator, an_all_planar_support_is_always_reported_degenerate) {
+    // All inliers on one plane, 100 scenes: F is never unique, and every report must say so. The
+    // degeneracy test samples homographies from four of S_best's members; one sample of four close
+    // points gives a homography that holds only part of the plane, and fitted once on its inliers
+    // it missed the plane in 2 of these 100 searches (planarFraction 0.75). Fitted again until it
+    // holds no more, it must find the plane in each.
+    for (int s = 0; s < 100; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_DOMINANT_PLANE, 0.4, 1.0, 600, 900000 + s));
+        BEEMParams params;
+        params.randomSeed = s;
+        BEEMReport r;
+        Mat mask;
+        const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, r);
+        ASSERT_FALSE(F.empty()) << "seed " << s;
+        EXPECT_GE(r.planarFraction, 0.85) << "seed " << s;
+        EXPECT_TRUE(r.degenerateSupport) << "seed " << s;
+    }
+}
+
 TEST(BEEM_Estimator, a_plane_with_many_inliers_off_it_is_not_degenerate) {
     // 88% of 1400 inliers on one plane (as aloe, where 80-86% of the 2800 inliers are within 3 px of
     // one homography): the other 170 pin F down off the plane, far more than chance gives a wrong
