@@ -39,6 +39,8 @@
 // successes against 18107 with it (repeated structure 1879 against 1896 of 1920).
 // --chance=0 turns BEEMParams::skipChanceSupports off: with the same seeds, 18108 of 18240 successes
 // either way, in 53.0 samples a search instead of 49.8 on the several-regions set at N = 1000.
+// --global-sweep=0 turns BEEMParams::globalSamplesInSweep off: with the same seeds, 18107 of 18240
+// successes against 18140 with it (repeated structure 1895 against 1918 of 1920).
 // --real-pairs also runs the prior's training image pairs (beem::priorTrainingUnrelatedPairs in both
 // directions and beem::priorTrainingRealPairs, seeds 0-9 plus the search seed), which no test uses:
 // per pair alpha-hat, the runs that return a model (on an unrelated pair, every one is wrong) and
@@ -96,6 +98,7 @@ int main(int argc, char** argv) {
         "{two-planes | -1 | BEEMParams::completeTwoPlanes (0 or 1; -1: its default)}"
         "{unlikely | -1 | BEEMParams::exploitUnlikelySupports (0 or 1; -1: its default)}"
         "{chance | -1 | BEEMParams::skipChanceSupports (0 or 1; -1: its default)}"
+        "{global-sweep | -1 | BEEMParams::globalSamplesInSweep (0 or 1; -1: its default)}"
         "{twins | 0 | share of the correspondences given a location twin (beem::addLocationTwins)}"
         "{locations | -1 | BEEMParams::countLocationsOnce (0 or 1; -1: its default)}"
         "{search-seed | 0 | added to each BEEMParams::randomSeed}"
@@ -115,6 +118,7 @@ int main(int argc, char** argv) {
     const int twoPlanes = parser.get<int>("two-planes");
     const int unlikely = parser.get<int>("unlikely");
     const int chance = parser.get<int>("chance");
+    const int globalSweep = parser.get<int>("global-sweep");
     const int searchSeed = parser.get<int>("search-seed");
     const double twins = parser.get<double>("twins");
     const int locations = parser.get<int>("locations");
@@ -145,6 +149,7 @@ int main(int argc, char** argv) {
         if (twoPlanes >= 0) p.completeTwoPlanes = twoPlanes != 0;
         if (unlikely >= 0) p.exploitUnlikelySupports = unlikely != 0;
         if (chance >= 0) p.skipChanceSupports = chance != 0;
+        if (globalSweep >= 0) p.globalSamplesInSweep = globalSweep != 0;
         if (locations >= 0) p.countLocationsOnce = locations != 0;
         return p;
     };

@@ -119,7 +119,7 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 }
 
 // The bar of issue #12: BEEM's F within 1.5 px of the corners on at least 95% of the runs, and on
-// no fewer runs than the best USAC flag's. The second half holds (BEEM 33 of 39, USAC_DEFAULT
+// no fewer runs than the best USAC flag's. The second half holds (BEEM 34 of 39, USAC_DEFAULT
 // 33), the first does not, hence disabled; run it with --gtest_also_run_disabled_tests. Where the
 // runs are lost (pairs counted from 0, seeds 0-2; measured on 2026-12-24, with
 // BEEMParams::countLocationsOnce; pair 7 on 2026-12-25, with BEEMParams::exploitUnlikelySupports):
@@ -136,11 +136,15 @@ TEST(BEEM_Accuracy_Real, chessboard_rig_pairs) {
 //   same two locations with another orientation (13% of the pair's matches are such twins, 16% of
 //   its wrong ones), each counted twice. The rule was chosen on training scenes with twins, not
 //   on this pair (BEEMParams::countLocationsOnce).
-// - pair 1, seeds 1 and 2 (3.5 and 43 px), and pair 11, seed 2 (66 px): a wrong support confirmed
-//   at P_q = 1 by the global samples of eq. (1) at its share of the P_in mass, where the other
-//   seeds find the true one (before the rule, pair 1 lost seeds 0 and 1 in the same way, with
-//   supports of 120 and 119 members against USAC_DEFAULT's 130 centres; which seeds lose moves with
-//   the search's order of C).
+// - pair 1, seeds 1 and 2 (3.5 and 43 px): a wrong support confirmed at P_q = 1 by the global
+//   samples of eq. (1) at its share of the P_in mass, where the other seeds find the true one
+//   (before the rule, pair 1 lost seeds 0 and 1 in the same way, with supports of 120 and 119
+//   members against USAC_DEFAULT's 130 centres; which seeds lose moves with the search's order of
+//   C).
+// - pair 11, seed 2 (66 px before 2026-12-25), now within 0.2 px: its S_best of 107 members in one
+//   region (the true one has 161) was assessed degenerate and swept by 199 local samples, which
+//   never left it. BEEMParams::globalSamplesInSweep (chosen on the training sets, not on this rig)
+//   also draws global samples in that sweep, one of which finds the true model.
 TEST(BEEM_Accuracy_Real, DISABLED_chessboard_rig_corner_error_bar) {
     const CornerErrors& errors = chessboardCornerErrors();
     const int beemGood = goodRuns(errors.perMethod[METHOD_BEEM]);

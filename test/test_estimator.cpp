@@ -949,6 +949,32 @@ TEST(BEEM_Estimator, chance_supports_are_not_exploited_before_confirmation) {
     EXPECT_LT(exploitations, exploitationsWithout);
 }
 
+TEST(BEEM_Estimator, degenerate_sweeps_draw_global_samples_too) {
+    // On repeated texture a wrong S_best can be a plane of the texture's right matches and of wrong
+    // ones one period away, or wrong matches gathered in one region: assessed degenerate, it is
+    // swept by local samples, which do not leave it. BEEMParams::globalSamplesInSweep draws every
+    // other sample of the sweep globally, up to eq. (1)'s bound. Over repeated-structure scenes
+    // (not the training sets' seeds, which chose the rule) the searches with it must succeed more
+    // often than without, and every model must be valid. A search whose S_best is never assessed
+    // degenerate (general scenes at 70% inliers) must not see the rule at all.
+    const auto off = [](BEEMParams& p) { p.globalSamplesInSweep = false; };
+    const SolvedWithAndWithout r = solveRepeatedStructure(off);
+    std::printf("global samples in the sweep: %d of %d repeated-structure scenes solved, %d without\n",
+                r.solved, r.scenes, r.solvedWithout);
+    EXPECT_GE(r.scenes, 200);
+    EXPECT_GT(r.solved, r.solvedWithout) << "the rule solves no scene more than the search without it";
+
+    for (int s = 1; s <= 20; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));
+        const std::string label = format("general scene, seed %d", s);
+        Mat F;
+        BEEMReport report;
+        expectSameSearch(c, s - 1, off, label, F, report);
+        ASSERT_FALSE(F.empty()) << label;
+        ASSERT_FALSE(report.degenerateSupport) << label << ": S_best degenerate, the rule could act";
+    }
+}
+
 // ---- bad input -------------------------------------------------------------------------------
 
 TEST(BEEM_API, bad_input_throws_naming_the_argument) {

@@ -252,6 +252,12 @@ Model BEEMSearch::run(BEEMReport& report) {
         return (int)support <= chanceTop;
     };
     int certain = 0;  // certainSupport, once looked up
+    // BEEMParams::globalSamplesInSweep: eq. (1)'s bound for the S_best of that version, and whose
+    // turn it is.
+    const bool globalsInSweep = params_.globalSamplesInSweep && params_.sweepIfDegenerate && !pointSamples_;
+    int sweepBoundVersion = -1;
+    double sweepBound = 0;
+    bool globalTurn = false;
     const bool wholeSmallBest = !pointSamples_ && params_.wholeSmallBestFit;
     const bool parallax = !pointSamples_ && params_.planeAndParallax;
     int parallaxVersion = -1;  // the S_best last completed off its plane (counted by its updates)
@@ -268,8 +274,22 @@ Model BEEMSearch::run(BEEMReport& report) {
         // holds the six (F is then a one-parameter family), where a 2-SIFT extra's four points can.
         const bool confirming =
             params_.sweepIfDegenerate && quality >= 1.0 && (!shape.degenerate || pointSamples_);
+        // While a degenerate S_best is swept at P_q = 1, every other sample is global until the
+        // global samples reach eq. (1)'s bound at its share of the P_in mass, the bound that
+        // confirms a non-degenerate S_best (BEEMParams::globalSamplesInSweep): S_best can be a
+        // wrong model of structure, which no local sample leaves.
+        bool sweepGlobal = false;
+        if (globalsInSweep && quality >= 1.0 && shape.degenerate && assessedVersion == bestVersion) {
+            if (sweepBoundVersion != bestVersion) {
+                sweepBoundVersion = bestVersion;
+                sweepBound = weightedBound(best.support);
+            }
+            globalTurn = !globalTurn;
+            sweepGlobal = globalTurn && report.globalExplorations < sweepBound;
+        }
         const size_t minLocal = pointSamples_ ? 6 : 2;
-        const bool local = !confirming && best.support.size() >= minLocal && rng.uniform(0.0, 1.0) < quality;
+        const bool local =
+            !confirming && !sweepGlobal && best.support.size() >= minLocal && rng.uniform(0.0, 1.0) < quality;
         sample.clear();
         int extra = -1;
         if (!local) {
@@ -310,12 +330,16 @@ Model BEEMSearch::run(BEEMReport& report) {
             report.sprtRejections++;
             return true;
         };
-        // While a small non-degenerate S_best is being confirmed, a global hypothesis is also
-        // exploited when chance would hardly give its support (below), so those supports are
-        // counted in full.
+        // The global samples that confirm an S_best: a non-degenerate one's, and those of a
+        // degenerate one's sweep (globalSamplesInSweep), which are treated alike below.
         const bool confirmingNonDegenerate = confirming && !shape.degenerate;
-        const bool unlikelyCounts = confirmingNonDegenerate && params_.exploitUnlikelySupports &&
-                                    best.support.size() < kUnlikelySupportBest;
+        const bool confirmsBest = confirmingNonDegenerate || sweepGlobal;
+        // While a small non-degenerate S_best is being confirmed, or any degenerate one, a global
+        // hypothesis is also exploited when chance would hardly give its support (below), so those
+        // supports are counted in full.
+        const bool unlikelyCounts =
+            params_.exploitUnlikelySupports &&
+            ((confirmingNonDegenerate && best.support.size() < kUnlikelySupportBest) || sweepGlobal);
         candidate.support.clear();
         for (int m = 0; m < count; m++) {
             if (screenedOut(F[m])) continue;
@@ -335,11 +359,12 @@ Model BEEMSearch::run(BEEMReport& report) {
         // (chosen on the chessboard rig, a test set: 258 of 260 runs instead of 252 with S_best as
         // the bar; confirmed on the training sets of samples/beem_search_training: 356 of 360
         // against 352).
-        // While a non-degenerate S_best is being confirmed, a hypothesis whose support lies almost
-        // wholly in S_best is S_best's own model found again: exploiting it would climb back to a
-        // set of nearly the same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a
-        // second run of 10 samples that ended 2 members from S_best).
-        const bool sameModel = confirming && sharedWithBest(candidate.support) >= kSameModelShare;
+        // While S_best is being confirmed, a hypothesis whose support lies almost wholly in S_best is
+        // S_best's own model found again: exploiting it would climb back to a set of nearly the
+        // same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a second run of 10
+        // samples that ended 2 members from S_best).
+        const bool sameModel =
+            (confirming || sweepGlobal) && sharedWithBest(candidate.support) >= kSameModelShare;
         // The state's largest support is only a raw 2-SIFT support, and S_best's own may have come
         // from a sample whose model happened to generalise well. With every confirming hypothesis
         // exploited (training sets, search seed 0), 81 exploitations grew S_best, 36 of them from
@@ -352,7 +377,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         const bool largest = raw > stateBest;
         // Before S_best is confirmed, a global hypothesis whose support chance gives is not
         // exploited, nor taken as the state's largest (BEEMParams::skipChanceSupports).
-        const bool chance = !local && !confirming && largest && chanceSupport(raw);
+        const bool chance = !local && !confirming && !sweepGlobal && largest && chanceSupport(raw);
         report.chanceSupports += chance;
         if (raw > 0 && !sameModel && !chance && (largest || (unlikelyCounts && unlikelyByChance((int)raw)))) {
             stateBest = std::max(stateBest, raw);
@@ -361,7 +386,7 @@ Model BEEMSearch::run(BEEMReport& report) {
             // inside it in 2-11 inner samples; the run ends at the first such set (N = 3000 and
             // 10000 at 10% inliers: 6% and 10% less time, the same inliers; training sets 4478 of
             // 4560 instead of 4477, repeated structure 457 of 480 instead of 456).
-            updated = exploit(confirmingNonDegenerate ? &best.support : nullptr);
+            updated = exploit(confirmsBest ? &best.support : nullptr);
         }
 
         // A small S_best is also fitted whole, with the extra: half of it, as the local sample

@@ -36,6 +36,7 @@ BEEMParams::BEEMParams()
       completeTwoPlanes(true),
       exploitUnlikelySupports(true),
       skipChanceSupports(true),
+      globalSamplesInSweep(true),
       countLocationsOnce(true),
       detector(beem::DETECTOR_SIFT) {}
 

@@ -323,7 +323,8 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         P_om >= 0.99 (at most one chance model in 100 has as many supporters) and lies less than
         90% inside S_best is exploited too, while S_best has fewer than 64 members (it must still
         pass the sequential test of screenLocalHypotheses against the largest support, as every
-        confirming hypothesis does). A change to
+        confirming hypothesis does); so is one of the global samples that globalSamplesInSweep
+        draws in a degenerate S_best's sweep, whatever the size of S_best. A change to
         Algorithm 1, chosen on training data (`beem_search_training --scale=12`, search seeds 0,
         7000, 13000 and 29000): 18107 of 18240 successes against 18086 (repeated structure 1896 of
         1920 against 1879, none lower); exploiting every confirming hypothesis gave the same at
@@ -360,6 +361,29 @@ struct CV_EXPORTS_W_SIMPLE BEEMParams {
         another F or inlier count. See @ref beem_method for its effect on the test sets. Default
         true. */
     CV_PROP_RW bool skipChanceSupports;
+    /** @brief While a degenerate S_best is swept at P_q = 1 (sweepIfDegenerate), draws every
+        other sample globally, until the global samples reach eq. (1)'s bound at S_best's share of
+        the P_in mass.
+
+        In Algorithm 1, at P_q = 1 every sample is local: half of S_best and one correspondence
+        outside it, which finds the inliers off a plane or a small region that holds S_best. But a
+        degenerate S_best need not be part of the right model: a plane of repeated texture, or
+        wrong matches gathered in one region, is a large support that chance could not give (P_om
+        = 1), and local samples drawn from it do not leave it. A non-degenerate S_best is confirmed
+        by global samples up to that bound (sweepIfDegenerate); with this on, a degenerate one gets
+        the same global samples, interleaved with the sweep's local ones, and their hypotheses are
+        treated as confirming ones (S_best's own model found again, 90% inside it, is not
+        exploited; exploitUnlikelySupports applies, whatever the size of S_best; a run ends inside
+        S_best). The sweep's local samples end the search as before, after |C| - |S_best| samples
+        without an update. A change to Algorithm 1, chosen on training data
+        (`beem_search_training --scale=12`, search seeds 0, 7000, 13000 and 29000): 18140 of 18240
+        successes against 18107 (repeated structure 1918 of 1920 against 1895, the dominant plane
+        at N = 100 1840 against 1831; one set lower, the dominant plane at N = 300, 1908 against
+        1909), with location twins 18108 against 18087. Its cost (instructions a call, the
+        benchmark's scenes): from -8.9% (N = 100, 20% inliers, a dominant plane) to +1.4% (N = 300,
+        20%, a plane), none without a plane; see @ref beem_method for its effect on the test sets.
+        false gives the paper's sweep. Default true. */
+    CV_PROP_RW bool globalSamplesInSweep;
     /** @brief Counts the correspondences at the same two keypoint locations once.
 
         SIFT gives a keypoint one copy per dominant orientation of its neighbourhood (another angle,
