@@ -801,13 +801,11 @@ TEST(BEEM_Estimator, small_planar_supports_are_completed_off_the_plane) {
 }
 
 // Repeated-structure scenes 1-240 (N = 300, 10-20% inliers, 50-67% of them on the plane), each
-// searched with the defaults and with @p switchOff applied: the scenes the generator could make,
-// and the successes with and without. Every model of the defaults must be valid.
-struct SolvedWithAndWithout {
+// searched with the defaults and with @p switchOff applied (which turns @p rule off): the generator
+// must make 200 of them at least, every model of the defaults must be valid, and the defaults must
+// solve more of them than the search without the rule. @p name labels the printed counts.
+void expectRepeatedStructureGain(void (*switchOff)(BEEMParams&), const char* name, const char* rule) {
     int scenes = 0, solved = 0, solvedWithout = 0;
-};
-SolvedWithAndWithout solveRepeatedStructure(void (*switchOff)(BEEMParams&)) {
-    SolvedWithAndWithout r;
     for (int s = 1; s <= 240; s++) {
         const double f = (s - 1) / 239.0, g = ((7 * (s - 1)) % 240) / 239.0;
         TwoViewCase c;
@@ -816,7 +814,7 @@ SolvedWithAndWithout solveRepeatedStructure(void (*switchOff)(BEEMParams&)) {
         } catch (const cv::Exception&) {  // no room for the repeated-structure outliers
             continue;
         }
-        r.scenes++;
+        scenes++;
         BEEMParams params, without;
         params.randomSeed = without.randomSeed = s - 1;
         switchOff(without);
@@ -827,10 +825,13 @@ SolvedWithAndWithout solveRepeatedStructure(void (*switchOff)(BEEMParams&)) {
         if (!F.empty()) {
             expectValidBeemModel(c, F, mask, params.threshold);
         }
-        r.solved += !F.empty() && isSuccess(c, mask);
-        r.solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
+        solved += !F.empty() && isSuccess(c, mask);
+        solvedWithout += !withoutF.empty() && isSuccess(c, withoutMask);
     }
-    return r;
+    std::printf("%s: %d of %d repeated-structure scenes solved, %d without %s\n", name, solved, scenes,
+                solvedWithout, rule);
+    EXPECT_GE(scenes, 200);
+    EXPECT_GT(solved, solvedWithout) << rule << " solves no scene more than the search without it";
 }
 
 // The search on @p c (BEEMParams::randomSeed @p seed) with the defaults and with @p switchOff applied
@@ -865,11 +866,7 @@ TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     // every model must be valid. Without a plane (general scenes) it must change nothing: a plane
     // must hold half of S_best for the test to run.
     const auto off = [](BEEMParams& p) { p.completeTwoPlanes = false; };
-    const SolvedWithAndWithout r = solveRepeatedStructure(off);
-    std::printf("two-plane supports: %d of %d repeated-structure scenes solved, %d without the completion\n",
-                r.solved, r.scenes, r.solvedWithout);
-    EXPECT_GE(r.scenes, 200);
-    EXPECT_GT(r.solved, r.solvedWithout) << "the completion solves no scene more than the search without it";
+    expectRepeatedStructureGain(off, "two-plane supports", "the completion");
 
     for (int s = 1; s <= 20; s++) {
         const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.1 + 0.01 * s, 0.0, 300, s));
@@ -890,11 +887,7 @@ TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
     // An S_best of 64 members or more must not see the rule at all (without that bound, 3 of the
     // 20 searches at 70% inliers below differ).
     const auto off = [](BEEMParams& p) { p.exploitUnlikelySupports = false; };
-    const SolvedWithAndWithout r = solveRepeatedStructure(off);
-    std::printf("unlikely supports: %d of %d repeated-structure scenes solved, %d without the rule\n",
-                r.solved, r.scenes, r.solvedWithout);
-    EXPECT_GE(r.scenes, 200);
-    EXPECT_GT(r.solved, r.solvedWithout) << "the rule solves no scene more than the search without it";
+    expectRepeatedStructureGain(off, "unlikely supports", "the rule");
 
     for (int s = 1; s <= 20; s++) {
         // 70% inliers: confirming hypotheses of S_best's own model with a little less than 90% of
@@ -958,11 +951,7 @@ TEST(BEEM_Estimator, degenerate_sweeps_draw_global_samples_too) {
     // often than without, and every model must be valid. A search whose S_best is never assessed
     // degenerate (general scenes at 70% inliers) must not see the rule at all.
     const auto off = [](BEEMParams& p) { p.globalSamplesInSweep = false; };
-    const SolvedWithAndWithout r = solveRepeatedStructure(off);
-    std::printf("global samples in the sweep: %d of %d repeated-structure scenes solved, %d without\n",
-                r.solved, r.scenes, r.solvedWithout);
-    EXPECT_GE(r.scenes, 200);
-    EXPECT_GT(r.solved, r.solvedWithout) << "the rule solves no scene more than the search without it";
+    expectRepeatedStructureGain(off, "global samples in the sweep", "the rule");
 
     for (int s = 1; s <= 20; s++) {
         const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));

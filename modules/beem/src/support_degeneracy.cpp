@@ -144,6 +144,19 @@ void homographyInliers(const NormalizedCentres& p, const HomographyTest& test, s
         if (test(p.x1[j], p.y1[j], p.x2[j], p.y2[j])) inliers.push_back((int)j);
 }
 
+// The least-squares homography of the correspondences that @p test holds (listed in @p inliers,
+// the caller's buffer), as a test in @p refitted, and how many of them that one holds in @p held;
+// false when there is none.
+bool refitOnInliers(const NormalizedCentres& p, const HomographyTest& test, double thr2,
+                    std::vector<int>& inliers, HomographyTest& refitted, size_t& held) {
+    homographyInliers(p, test, inliers);
+    Eigen::Matrix<double, 9, 1> h;
+    if (!homographyFromMany(p, inliers, h)) return false;
+    refitted = homographyTest(h, thr2);
+    held = homographyInlierCount(p, refitted);
+    return true;
+}
+
 // The largest share of the correspondences whose centres lie within thr1 of one line in view 1 and
 // within thr2 of one line in view 2 (each through two of them). No four of them determine a
 // homography, yet one maps them (the points of one line onto the other), and F is not unique.
@@ -273,10 +286,9 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
         plane = test;
         // A four-point homography carries the noise of its points; the fit on all its inliers
         // holds the plane's other members as well.
-        homographyInliers(p, test, inliers);
-        if (homographyFromMany(p, inliers, h)) {
-            const HomographyTest refitted = homographyTest(h, thr2);
-            const size_t held = homographyInlierCount(p, refitted);
+        HomographyTest refitted;
+        size_t held;
+        if (refitOnInliers(p, test, thr2, inliers, refitted, held)) {
             if (held >= best) plane = refitted;
             best = std::max(best, held);
         }
@@ -285,13 +297,10 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
     // the plane of an all-planar S_best in 2 of 100 searches (N = 600, 40% inliers, scene seeds
     // 900000-900099: a sample of four close points, whose fit held three quarters of the plane);
     // fitted again until it holds no more, in none.
-    while (best > 0 && best < (size_t)m) {
-        homographyInliers(p, plane, inliers);
-        Eigen::Matrix<double, 9, 1> h;
-        if (!homographyFromMany(p, inliers, h)) break;
-        const HomographyTest refitted = homographyTest(h, thr2);
-        const size_t held = homographyInlierCount(p, refitted);
-        if (held <= best) break;
+    HomographyTest refitted;
+    size_t held;
+    while (best > 0 && best < (size_t)m && refitOnInliers(p, plane, thr2, inliers, refitted, held) &&
+           held > best) {
         best = held;
         plane = refitted;
     }
