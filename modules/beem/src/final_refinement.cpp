@@ -99,7 +99,7 @@ double weightedAlgebraicCost(const Matrix9d& M, const Eigen::Matrix3d& F, const 
     Vector9d f;
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++) f(3 * r + c) = Fn(r, c);
-    return f.dot(M * f) / f.squaredNorm();
+    return f.dot(M.lazyProduct(f)) / f.squaredNorm();  // coefficient-based, as in SupportMoments::ownFit
 }
 
 Eigen::Matrix3d rank2(const Eigen::Matrix3d& F) {
