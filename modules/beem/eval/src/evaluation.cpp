@@ -112,8 +112,13 @@ MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxI
         params.detector = priorDetector;
         BEEMReport report;
         Mat mask;
+        // BEEM's input made just before the call, as the other methods' points are by methodInput
+        // (so that after a cache flush every method finds its own input in the caches, as a caller
+        // who has just built it; with the case's own vectors BEEM alone read them cold).
+        const std::vector<KeyPoint> keypoints1 = c.keypoints1, keypoints2 = c.keypoints2;
+        const std::vector<float> ratios = c.ratios;
         tm.start();
-        run.F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+        run.F = findFundamentalMatBEEM(keypoints1, keypoints2, ratios, mask, params, report);
         tm.stop();
         mask.copyTo(run.mask);
         run.iterations = report.iterations;
