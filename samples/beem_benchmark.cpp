@@ -293,6 +293,8 @@ int main(int argc, char** argv) {
     const String keys =
         "{help h | | print this help}"
         "{runs | 10 | scenes (seeds 1..runs) per grid cell; every method runs on each}"
+        "{easy-runs | 100 | scenes per grid cell at inlier rates of 0.7 and more, where the methods' times "
+        "are close (0: --runs)}"
         "{sizes | 100,300,1000,3000,10000 | N, putative correspondences per scene}"
         "{rates | 0.1,0.2,0.4,0.7 | inlier rates}"
         "{shares | 0,0.7 | degenerate shares of the inliers (dominant plane when > 0, general scene at 0)}"
@@ -319,6 +321,12 @@ int main(int argc, char** argv) {
     }
     Grid grid;
     const int runs = parser.get<int>("runs");
+    // At 70% inliers BEEM's time and USAC_DEFAULT's are within a few percent, and the median of 10
+    // scenes moved their ratio by 0.1-0.3 from one benchmark to the next on this machine (at N =
+    // 1000: 1.33 in one benchmark, 0.96-0.98 in two runs of 100 scenes the same hour); at lower
+    // rates they are 10-50 times apart. Those cells are cheap, so they get more scenes.
+    const int easyRuns = parser.get<int>("easy-runs");
+    const auto cellRuns = [&](double rate) { return rate >= 0.7 && easyRuns > 0 ? easyRuns : runs; };
     const double threshold = parser.get<double>("threshold");
     const int maxIters = parser.get<int>("max-iters");
     const int threads = parser.get<int>("threads");
@@ -346,6 +354,7 @@ int main(int argc, char** argv) {
         }
         if (grid.methods.empty()) CV_Error(Error::StsBadArg, "--methods: empty list");
         if (runs < 1) CV_Error(Error::StsBadArg, "--runs must be >= 1");
+        if (easyRuns < 0) CV_Error(Error::StsBadArg, "--easy-runs must be >= 0");
     } catch (const cv::Exception& e) {
         std::fprintf(stderr, "%s\n", e.err.c_str());
         return 2;
@@ -366,6 +375,7 @@ int main(int argc, char** argv) {
     for (size_t state = 0; state < caches.size(); state++) {
         const CacheState cache = caches[state];
         grid.forEachCell([&](int n, double rate, double share, const std::string& cell) {
+            const int runs = cellRuns(rate);
             std::vector<beem::TwoViewCase> scenes;
             for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
             for (int r = 0; r < runs; r++) {
@@ -524,8 +534,14 @@ int main(int argc, char** argv) {
 #endif
        << "- Scenes: makeSyntheticScene, a dominant plane holding the degenerate share of the inliers when "
           "that share is > 0, a general scene otherwise; "
-       << runs << " scene" << (runs > 1 ? "s" : "") << " per cell (seeds 1.." << runs
-       << "); every method is given the same correspondences, usableSubset(scene, 0.8). The inlier rate is "
+       << runs << " scene" << (runs > 1 ? "s" : "") << " per cell (seeds 1.." << runs << ")"
+       << (cellRuns(1.0) != runs
+               ? format(", %d at inlier rates of 0.7 and more (seeds 1..%d: there the times of BEEM and "
+                        "USAC_DEFAULT are close, and the median of 10 scenes moved their ratio by 0.1-0.3 "
+                        "from one benchmark to the next on this machine)",
+                        cellRuns(1.0), cellRuns(1.0))
+               : std::string())
+       << "; every method is given the same correspondences, usableSubset(scene, 0.8). The inlier rate is "
           "that of all N putative correspondences; the ratio test removes more outliers than inliers, so the "
           "methods see a higher rate (about 0.2 at 0.1, 0.6 at 0.4)\n"
        << "- Settings, all methods: threshold " << threshold << " px, maxIters " << maxIters
@@ -562,8 +578,8 @@ int main(int argc, char** argv) {
             const double ms = table.medianMilliseconds(cell, m), success = table.successRate(cell, m);
             md << " " << formatMs(ms) << " (" << std::lround(100 * success) << "%) |";
             if (csv.is_open())
-                csv << n << "," << rate << "," << share << "," << beem::methodName(m) << "," << runs << ","
-                    << ms << "," << success << "\n";
+                csv << n << "," << rate << "," << share << "," << beem::methodName(m) << "," << cellRuns(rate)
+                    << "," << ms << "," << success << "\n";
         }
         if (withRatio)
             md << " "
@@ -709,8 +725,10 @@ int main(int argc, char** argv) {
         bySize.series.push_back(b);
     }
     std::ostringstream title;
-    title << "Median time per call (ms, log scale), " << runs << " runs per point, " << getNumThreads()
-          << " thread" << (getNumThreads() > 1 ? "s" : "") << ", OpenCV " << getVersionString();
+    title << "Median time per call (ms, log scale), " << runs << " runs per point"
+          << (cellRuns(1.0) != runs ? format(" (%d at 70%% inliers)", cellRuns(1.0)) : std::string()) << ", "
+          << getNumThreads() << " thread" << (getNumThreads() > 1 ? "s" : "") << ", OpenCV "
+          << getVersionString();
     const Mat plot =
         benchmark_plot::drawLogTimePlot({byRate, bySize}, title.str(), "hollow marker:\nsuccess < 50%");
     // Maximum compression: the plot is committed and regenerated, and level 9 halves the file.
