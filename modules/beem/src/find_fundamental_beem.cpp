@@ -263,9 +263,9 @@ std::vector<float> readRatios(InputArray ratios, size_t n) {
                   ("findFundamentalMatBEEM: ratios must be a vector of %d values (one per "
                    "correspondence), got %dx%d",
                    (int)n, r.rows, r.cols));
-    // Read where they are and checked in their own type, so that a CV_64F value just outside
-    // [0, 1] is not rounded into it (converted to a CV_64F copy first, they took 0.3% more
-    // instructions a call at N = 300-1000).
+    // Read in place and checked before any narrowing, so that a CV_64F value just outside [0, 1]
+    // is not rounded into it (the CV_64F copy this replaces cost 0.3% of a call's instructions at
+    // N = 300-1000).
     std::vector<float> v(n);
     const auto take = [&](size_t i, double value) {
         if (!(value >= 0 && value <= 1))

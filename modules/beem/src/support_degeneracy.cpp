@@ -271,12 +271,14 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
     const int samples = (int)std::ceil(std::log(1e-3) / std::log(1 - allPlanar));
     const size_t enough = (size_t)std::ceil(kDegenerateShare * m);
     // The least count worth a least-squares refit: half of kTwoPlaneShare, the smallest share that
-    // decides anything (the worst four-point fit of a plane seen, below, held three quarters of
-    // it). In a scene without a plane no homography comes near it, and the refits of its samples
-    // were 40% of an assessment: with this bound, 4.2% fewer instructions a call at N = 300, 70%
-    // inliers (1.7% at N = 1000), and on the training sets of beem_search_training the same
-    // successes (18140, with twins 18108), at a bound of 0.4 as well. Below it the reported share
-    // is that of a four-point fit.
+    // decides anything. That a refit does not raise a smaller count to a verdict is measured, not
+    // certain: the worst four-point fit of a plane seen (below) held three quarters of its plane,
+    // and below 17 members four points always reach the bound. In a scene without a plane no
+    // homography comes near it, and the refits of its samples were 40% of an assessment: with this
+    // bound, 4.2% fewer instructions a call at N = 300, 70% inliers (1.7% at N = 1000), and on the
+    // training sets of beem_search_training the same successes (18140, with twins 18108), at a
+    // bound of 0.4 as well. Below it the homography's share is that of a four-point fit, and so is
+    // the plane that the members off it are counted from when a line holds half of them or more.
     const size_t refitWorthy = std::max<size_t>(1, (size_t)std::ceil(0.5 * kTwoPlaneShare * m));
     RNG rng(0x48u + (uint64)m);
     std::vector<int> inliers;
@@ -293,8 +295,7 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
         best = count;
         plane = test;
         // A four-point homography carries the noise of its points; the fit on all its inliers
-        // holds the plane's other members as well. Only a count that a fit could raise to a
-        // verdict is refitted (refitWorthy).
+        // holds the plane's other members as well; refitted from refitWorthy members up.
         HomographyTest refitted;
         size_t held;
         if (count >= refitWorthy && refitOnInliers(p, test, thr2, inliers, refitted, held)) {
@@ -302,10 +303,10 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
             best = std::max(best, held);
         }
     }
-    // The best of them is fitted again on its inliers while that holds more: once only, it missed
-    // the plane of an all-planar S_best in 2 of 100 searches (N = 600, 40% inliers, scene seeds
-    // 900000-900099: a sample of four close points, whose fit held three quarters of the plane);
-    // fitted again until it holds no more, in none.
+    // The best of them (from refitWorthy members up) is fitted again on its inliers while that
+    // holds more: once only, it missed the plane of an all-planar S_best in 2 of 100 searches
+    // (N = 600, 40% inliers, scene seeds 900000-900099: a sample of four close points, whose fit
+    // held three quarters of the plane); fitted again until it holds no more, in none.
     HomographyTest refitted;
     size_t held;
     while (best >= refitWorthy && best < (size_t)m &&

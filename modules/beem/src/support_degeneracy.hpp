@@ -35,9 +35,10 @@ struct SupportShape {
     Both tests look at a random subset of S_best (its first kSubset members: C is in a random
     order) and at the keypoint centres:
     - planar: the largest share of the subset that one homography maps from view 1 to view 2
-      within twice the threshold (4-point samples from the subset, each best one re-fitted on its
-      inliers by least squares, and the best of all re-fitted until it holds no more; enough
-      samples to find a plane holding kDegenerateShare of them but for a 1/1000 chance);
+      within twice the threshold (4-point samples from the subset, each best one that holds a
+      quarter of the subset or more re-fitted on its inliers by least squares, and the best of all
+      re-fitted until it holds no more; enough samples to find a plane holding kDegenerateShare of
+      them but for a 1/1000 chance);
     - region: the radius around their median that holds kDegenerateShare of them, over the same
       radius for C; below kRegionSpread they sit in one small region.
     S_best is planar when a plane holds kDegenerateShare of it and its members off the plane are no

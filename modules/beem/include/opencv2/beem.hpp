@@ -485,9 +485,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         unique (the dominant-plane case of DEGENSAC @cite Chum2005DEGENSAC).
 
         Centres on one line in each view (within twice the threshold) count as mapped: no four of
-        them determine a homography, but one maps them. A share below 0.25 is that of the best
-        four-point homography, without the least-squares refit that larger shares get (it decides
-        nothing there). */
+        them determine a homography, but one maps them. Below 0.25 of the subset the homography's
+        share is that of its best four-point fit, without the least-squares refit of larger shares;
+        no verdict depends on a share that low. */
     CV_PROP_RW double planarFraction;
     /** @brief The radius around their median that holds 85% of S_best's centres (view 1), over the
         same radius for all of C: small when S_best sits in one region. */
