@@ -292,9 +292,10 @@ struct Grid {
 int main(int argc, char** argv) {
     const String keys =
         "{help h | | print this help}"
-        "{runs | 10 | scenes (seeds 1..runs) per grid cell; every method runs on each}"
+        "{runs | 10 | scenes (seeds 1..runs) per grid cell below 0.7 inliers (see --easy-runs), and seeds "
+        "of the real pairs; every method runs on each}"
         "{easy-runs | 100 | scenes per grid cell at inlier rates of 0.7 and more, where the methods' times "
-        "are close (0: --runs)}"
+        "are close (at least --runs; 0: --runs)}"
         "{sizes | 100,300,1000,3000,10000 | N, putative correspondences per scene}"
         "{rates | 0.1,0.2,0.4,0.7 | inlier rates}"
         "{shares | 0,0.7 | degenerate shares of the inliers (dominant plane when > 0, general scene at 0)}"
@@ -326,7 +327,7 @@ int main(int argc, char** argv) {
     // 1000: 1.33 in one benchmark, 0.96-0.98 in two runs of 100 scenes the same hour); at lower
     // rates they are 10-50 times apart. Those cells are cheap, so they get more scenes.
     const int easyRuns = parser.get<int>("easy-runs");
-    const auto cellRuns = [&](double rate) { return rate >= 0.7 && easyRuns > 0 ? easyRuns : runs; };
+    const auto cellRuns = [&](double rate) { return rate >= 0.7 ? std::max(runs, easyRuns) : runs; };
     const double threshold = parser.get<double>("threshold");
     const int maxIters = parser.get<int>("max-iters");
     const int threads = parser.get<int>("threads");
@@ -362,6 +363,9 @@ int main(int argc, char** argv) {
     if (command.empty()) {
         for (int i = 0; i < argc; i++) command += (i ? " " : "") + std::string(argv[i]);
     }
+    // Whether some cell of the grid has --easy-runs scenes.
+    bool easyCells = false;
+    for (double rate : grid.rates) easyCells |= cellRuns(rate) != runs;
 
     // OpenCV's USAC runs parts of its search with parallel_for_; BEEM is single-threaded. The target
     // is "on one core", so by default every method gets one thread.
@@ -375,16 +379,17 @@ int main(int argc, char** argv) {
     for (size_t state = 0; state < caches.size(); state++) {
         const CacheState cache = caches[state];
         grid.forEachCell([&](int n, double rate, double share, const std::string& cell) {
-            const int runs = cellRuns(rate);
+            const int scenesInCell = cellRuns(rate);
             std::vector<beem::TwoViewCase> scenes;
-            for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
-            for (int r = 0; r < runs; r++) {
+            for (int r = 0; r < scenesInCell; r++) scenes.push_back(cellScene(n, rate, share, r));
+            for (int r = 0; r < scenesInCell; r++) {
                 const beem::TwoViewCase& c = scenes[(size_t)r];
                 const std::vector<int> order = runOrder(grid.methods.size(), cell, r);
                 for (size_t k = 0; k < grid.methods.size(); k++) {
                     const int m = grid.methods[(size_t)order[k]];
                     prepareCaches(cache, [&] {
-                        beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r + runs);
+                        beem::runMethod(scenes[(size_t)((r + 1) % scenesInCell)], m, threshold, maxIters,
+                                        r + scenesInCell);
                     });
                     const beem::MethodRun run = beem::runMethod(c, m, threshold, maxIters, r);
                     if (state == 0) failedCalls += run.F.empty();
@@ -464,15 +469,18 @@ int main(int argc, char** argv) {
                 row.n = n;
                 row.rate = rate;
                 row.share = share;
+                // As many scenes as the grid's cell.
+                const int scenesInCell = cellRuns(rate);
                 std::vector<beem::TwoViewCase> scenes;
-                for (int r = 0; r < runs; r++) scenes.push_back(cellScene(n, rate, share, r));
+                for (int r = 0; r < scenesInCell; r++) scenes.push_back(cellScene(n, rate, share, r));
                 // The grid's cache state before each of the two timed calls.
                 const auto prepare = [&](int m, int r) {
                     prepareCaches(cache, [&] {
-                        beem::runMethod(scenes[(size_t)((r + 1) % runs)], m, threshold, maxIters, r + runs);
+                        beem::runMethod(scenes[(size_t)((r + 1) % scenesInCell)], m, threshold, maxIters,
+                                        r + scenesInCell);
                     });
                 };
-                for (int r = 0; r < runs; r++) {
+                for (int r = 0; r < scenesInCell; r++) {
                     const beem::TwoViewCase& c = scenes[(size_t)r];
                     BEEMParams params;
                     params.threshold = threshold;
@@ -481,8 +489,11 @@ int main(int argc, char** argv) {
                     BEEMReport report;
                     Mat mask;
                     prepare(beem::METHOD_BEEM, r);
+                    // The input made just before the call, as beem::runMethod makes every method's.
+                    const std::vector<KeyPoint> keypoints1 = c.keypoints1, keypoints2 = c.keypoints2;
+                    const std::vector<float> ratios = c.ratios;
                     const int64 t0 = getTickCount();
-                    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, mask, params, report);
+                    findFundamentalMatBEEM(keypoints1, keypoints2, ratios, mask, params, report);
                     const double total = 1000.0 * (double)(getTickCount() - t0) / getTickFrequency();
                     row.total.push_back(total);
                     // What the four stages leave out: reading and checking the input, copies and
@@ -535,12 +546,10 @@ int main(int argc, char** argv) {
        << "- Scenes: makeSyntheticScene, a dominant plane holding the degenerate share of the inliers when "
           "that share is > 0, a general scene otherwise; "
        << runs << " scene" << (runs > 1 ? "s" : "") << " per cell (seeds 1.." << runs << ")"
-       << (cellRuns(1.0) != runs
-               ? format(", %d at inlier rates of 0.7 and more (seeds 1..%d: there the times of BEEM and "
-                        "USAC_DEFAULT are close, and the median of 10 scenes moved their ratio by 0.1-0.3 "
-                        "from one benchmark to the next on this machine)",
-                        cellRuns(1.0), cellRuns(1.0))
-               : std::string())
+       << (easyCells ? format(", %d at inlier rates of 0.7 and more (seeds 1..%d), where the times of BEEM "
+                              "and USAC_DEFAULT are close (--easy-runs)",
+                              cellRuns(1.0), cellRuns(1.0))
+                     : std::string())
        << "; every method is given the same correspondences, usableSubset(scene, 0.8). The inlier rate is "
           "that of all N putative correspondences; the ratio test removes more outliers than inliers, so the "
           "methods see a higher rate (about 0.2 at 0.1, 0.6 at 0.4)\n"
@@ -726,7 +735,7 @@ int main(int argc, char** argv) {
     }
     std::ostringstream title;
     title << "Median time per call (ms, log scale), " << runs << " runs per point"
-          << (cellRuns(1.0) != runs ? format(" (%d at 70%% inliers)", cellRuns(1.0)) : std::string()) << ", "
+          << (easyCells ? format(" (%d at inlier rates >= 0.7)", cellRuns(1.0)) : std::string()) << ", "
           << getNumThreads() << " thread" << (getNumThreads() > 1 ? "s" : "") << ", OpenCV "
           << getVersionString();
     const Mat plot =

@@ -4,8 +4,9 @@
 # modules/beem/doc/benchmark.md and modules/beem/doc/benchmark.png. Options go to beem_benchmark as
 # --key=value, e.g.
 #
-#   scripts/benchmark.sh --runs=5
+#   scripts/benchmark.sh --runs=5 --easy-runs=0
 #   scripts/benchmark.sh --runs=3 --sizes=300,3000 --rates=0.1,0.4 --shares=0.7 --methods=BEEM,USAC_DEFAULT
+#   scripts/benchmark.sh --rates=0.7 --methods=BEEM,USAC_DEFAULT,USAC_PROSAC --real=false --profile-sizes=
 #   scripts/benchmark.sh --out-md=/tmp/b.md --out-png=/tmp/b.png --out-csv=/tmp/b.csv
 #
 # (build/samples/beem_benchmark --help lists them all). Every method runs on one thread
