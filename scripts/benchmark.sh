@@ -6,7 +6,7 @@
 #
 #   scripts/benchmark.sh --runs=5 --easy-runs=0
 #   scripts/benchmark.sh --runs=3 --sizes=300,3000 --rates=0.1,0.4 --shares=0.7 --methods=BEEM,USAC_DEFAULT
-#   scripts/benchmark.sh --rates=0.7 --methods=BEEM,USAC_DEFAULT,USAC_PROSAC --real=false --profile-sizes=
+#   scripts/benchmark.sh --rates=0.7 --methods=BEEM,USAC_DEFAULT,USAC_PROSAC --real=false --profile-sizes= --out-md=/tmp/b.md --out-png=/tmp/b.png
 #   scripts/benchmark.sh --out-md=/tmp/b.md --out-png=/tmp/b.png --out-csv=/tmp/b.csv
 #
 # (build/samples/beem_benchmark --help lists them all). Every method runs on one thread
