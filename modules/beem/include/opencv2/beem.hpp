@@ -492,8 +492,16 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
     /** @brief The radius around their median that holds 85% of S_best's centres (view 1), over the
         same radius for all of C: small when S_best sits in one region. */
     CV_PROP_RW double supportSpread;
-    //! fewer than 8 members off the plane, planarFraction >= 0.85 with no more members off the plane
-    //! than chance gives (P_om < 1), or supportSpread < 0.3: S_best alone may not determine F
+    /** @brief Fewer than 8 members off the plane, planarFraction >= 0.85 with no more members off
+        the plane than chance gives (P_om < 1), or supportSpread < 0.3: S_best alone may not
+        determine F.
+
+        False does not prove the scene has depth. When every match is on one plane (graf1 /
+        graf3), the search keeps the epipole of the family F = [e']x H that also holds the most
+        wrong matches, and those keep planarFraction at 0.70-0.91: degenerateSupport was true in
+        2 of 10 seeds there. planarFraction alone does not tell such a scene from one with depth:
+        on aloe (a scene with depth, whose F is found) 80-86% of the inliers are within 3 px of
+        one homography. */
     CV_PROP_RW bool degenerateSupport;
     // The time of each stage of the call, in milliseconds (cv::getTickCount).
     CV_PROP_RW double priorTime;   //!< ms: the inlier-rate fit and P_in of every correspondence
