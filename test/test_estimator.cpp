@@ -1,4 +1,5 @@
 // This file is part of the beem module. See README.md at the top of the repository.
+#include <functional>
 #include <iostream>
 
 #include "test_accuracy_common.hpp"
@@ -856,6 +857,22 @@ void expectSameSearch(const TwoViewCase& c, int seed, void (*switchOff)(BEEMPara
     EXPECT_EQ(0, cvtest::norm(mask, withoutMask, NORM_INF)) << label;
 }
 
+// The 20 general scenes at 70% inliers (N = 300, seeds 1-20), on which a rule for hard scenes must
+// leave the search as it is: expectSameSearch with and without @p switchOff, a model found, and
+// @p whyIdle asserting on each default search's report why the rule could not act there.
+void expectIdleAtHighInlierRate(void (*switchOff)(BEEMParams&),
+                                const std::function<void(const BEEMReport&, const std::string&)>& whyIdle) {
+    for (int s = 1; s <= 20; s++) {
+        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));
+        const std::string label = format("general scene, seed %d", s);
+        Mat F;
+        BEEMReport report;
+        expectSameSearch(c, s - 1, switchOff, label, F, report);
+        ASSERT_FALSE(F.empty()) << label;
+        whyIdle(report, label);
+    }
+}
+
 TEST(BEEM_Estimator, two_plane_supports_are_completed_off_the_first) {
     // Repeated texture: wrong matches that join points of the plane to copies of their matches one
     // period away lie on a second homography, and with the plane's right matches they make one F.
@@ -888,18 +905,11 @@ TEST(BEEM_Estimator, unlikely_confirming_supports_are_exploited) {
     // 20 searches at 70% inliers below differ).
     const auto off = [](BEEMParams& p) { p.exploitUnlikelySupports = false; };
     expectRepeatedStructureGain(off, "unlikely supports", "the rule");
-
-    for (int s = 1; s <= 20; s++) {
-        // 70% inliers: confirming hypotheses of S_best's own model with a little less than 90% of
-        // their support inside it are common, which the rule would exploit without its bound.
-        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));
-        const std::string label = format("general scene, seed %d", s);
-        Mat F;
-        BEEMReport report;
-        expectSameSearch(c, s - 1, off, label, F, report);
-        ASSERT_FALSE(F.empty()) << label;
+    // 70% inliers: confirming hypotheses of S_best's own model with a little less than 90% of
+    // their support inside it are common, which the rule would exploit without its bound.
+    expectIdleAtHighInlierRate(off, [](const BEEMReport& report, const std::string& label) {
         ASSERT_GE(report.bestSupport, 64) << label << ": S_best too small for this check";
-    }
+    });
 }
 
 TEST(BEEM_Estimator, chance_supports_are_not_exploited_before_confirmation) {
@@ -952,16 +962,9 @@ TEST(BEEM_Estimator, degenerate_sweeps_draw_global_samples_too) {
     // degenerate (general scenes at 70% inliers) must not see the rule at all.
     const auto off = [](BEEMParams& p) { p.globalSamplesInSweep = false; };
     expectRepeatedStructureGain(off, "global samples in the sweep", "the rule");
-
-    for (int s = 1; s <= 20; s++) {
-        const TwoViewCase c = usableSubset(syntheticScene(SCENE_GENERAL, 0.7, 0.0, 300, s));
-        const std::string label = format("general scene, seed %d", s);
-        Mat F;
-        BEEMReport report;
-        expectSameSearch(c, s - 1, off, label, F, report);
-        ASSERT_FALSE(F.empty()) << label;
+    expectIdleAtHighInlierRate(off, [](const BEEMReport& report, const std::string& label) {
         ASSERT_FALSE(report.degenerateSupport) << label << ": S_best degenerate, the rule could act";
-    }
+    });
 }
 
 // ---- bad input -------------------------------------------------------------------------------
