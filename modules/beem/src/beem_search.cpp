@@ -334,6 +334,9 @@ Model BEEMSearch::run(BEEMReport& report) {
         // degenerate one's sweep (globalSamplesInSweep), which are treated alike below.
         const bool confirmingNonDegenerate = confirming && !shape.degenerate;
         const bool confirmsBest = confirmingNonDegenerate || sweepGlobal;
+        // Any hypothesis drawn against S_best at P_q = 1: those two, and a degenerate one's when
+        // point samples confirm it (confirming).
+        const bool againstBest = confirming || sweepGlobal;
         // While a small non-degenerate S_best is being confirmed, or any degenerate one, a global
         // hypothesis is also exploited when chance would hardly give its support (below), so those
         // supports are counted in full.
@@ -363,8 +366,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         // S_best's own model found again: exploiting it would climb back to a set of nearly the
         // same members, at the cost of I_LO more samples (on aloe at 1/2 scale, a second run of 10
         // samples that ended 2 members from S_best).
-        const bool sameModel =
-            (confirming || sweepGlobal) && sharedWithBest(candidate.support) >= kSameModelShare;
+        const bool sameModel = againstBest && sharedWithBest(candidate.support) >= kSameModelShare;
         // The state's largest support is only a raw 2-SIFT support, and S_best's own may have come
         // from a sample whose model happened to generalise well. With every confirming hypothesis
         // exploited (training sets, search seed 0), 81 exploitations grew S_best, 36 of them from
@@ -377,7 +379,7 @@ Model BEEMSearch::run(BEEMReport& report) {
         const bool largest = raw > stateBest;
         // Before S_best is confirmed, a global hypothesis whose support chance gives is not
         // exploited, nor taken as the state's largest (BEEMParams::skipChanceSupports).
-        const bool chance = !local && !confirming && !sweepGlobal && largest && chanceSupport(raw);
+        const bool chance = !local && !againstBest && largest && chanceSupport(raw);
         report.chanceSupports += chance;
         if (raw > 0 && !sameModel && !chance && (largest || (unlikelyCounts && unlikelyByChance((int)raw)))) {
             stateBest = std::max(stateBest, raw);
