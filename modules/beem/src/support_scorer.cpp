@@ -2,6 +2,9 @@
 #include "support_scorer.hpp"
 
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "precomp.hpp"
 #include "sampson_margins.hpp"
@@ -14,42 +17,87 @@ namespace detail {
 const int SupportScorer::kBlock;
 
 namespace {
-// The coordinates of the first Points points (1 or 4) of every correspondence in the float frame
-// x~ = (x - origin) * scale, their largest magnitudes, and the extra points' thresholds in that
-// frame. One loop per view with the number of points a template parameter, so that the point
-// index is a constant of the unrolled loops and SiftView's accessors fold, and the maxima kept in
-// floats: the constructor took 233 instructions a correspondence on aloe at 1/2 scale (memset of
-// the arrays included) instead of 358 with a runtime loop over the points.
+// The coordinates of the first Points points (1 or 4) of correspondence i in the float frame
+// x~ = (x - origin) * scale, into out[k][0..3][i] (x1, y1, x2, y2 of point k), their magnitudes into
+// the maxima @p m, and the extra points' threshold in that frame. The number of points is a template
+// parameter, so that the point index is a constant of the unrolled loops and SiftView's accessors
+// fold.
+template <int Points>
+void frameOne(const SiftCorrespondence& c, int i, const double origin[4], double scale,
+              float* const out[4][4], float* offThreshold2, float m[4]) {
+    const SiftView* views[2] = {&c.v1, &c.v2};
+    for (int v = 0; v < 2; v++) {
+        const SiftView& w = *views[v];
+        const double ox = origin[2 * v], oy = origin[2 * v + 1];
+        for (int k = 0; k < Points; k++) {
+            const float fx = (float)((w.px(k) - ox) * scale), fy = (float)((w.py(k) - oy) * scale);
+            out[k][2 * v][i] = fx;
+            out[k][2 * v + 1][i] = fy;
+            m[2 * v] = std::max(m[2 * v], std::abs(fx));
+            m[2 * v + 1] = std::max(m[2 * v + 1], std::abs(fy));
+        }
+    }
+    offThreshold2[i] = (float)(c.offThreshold2 * scale * scale);
+}
+
+#if defined(__SSE2__)
+// frameOne's point k in one register (x1, y1, x2, y2), each view's x and y computed together by
+// the same double operations as SiftView::px and py (x + l d, then - origin, then * scale), so the
+// floats are frameOne's to the bit.
+template <int Points>
+void frameRegisters(const SiftCorrespondence& c, const __m128d origin[2], __m128d scale, __m128 f[4]) {
+    const __m128d half = _mm_set1_pd(SiftView::kHalf), root = _mm_set1_pd(SiftView::kRoot);
+    for (int v = 0; v < 2; v++) {
+        const SiftView& w = v == 0 ? c.v1 : c.v2;
+        const __m128d x = _mm_set_pd(w.y, w.x);
+        __m128d p[4] = {x, x, x, x};
+        if (Points == 4) {
+            // (dx, dy) of k = 1, 2, 3: d1 = (c, s), then d1 cos 120 +- (-s, c) sin 120.
+            const __m128d l = _mm_set1_pd(w.l), d1 = _mm_set_pd(w.s, w.c);
+            const __m128d a = _mm_mul_pd(d1, half), b = _mm_mul_pd(_mm_set_pd(w.c, -w.s), root);
+            p[1] = _mm_add_pd(x, _mm_mul_pd(l, d1));
+            p[2] = _mm_add_pd(x, _mm_mul_pd(l, _mm_add_pd(a, b)));
+            p[3] = _mm_add_pd(x, _mm_mul_pd(l, _mm_sub_pd(a, b)));
+        }
+        for (int k = 0; k < Points; k++) {
+            const __m128 fk = _mm_cvtpd_ps(_mm_mul_pd(_mm_sub_pd(p[k], origin[v]), scale));
+            f[k] = v == 0 ? fk : _mm_movelh_ps(f[k], fk);
+        }
+    }
+}
+#endif
+
+// Every correspondence's frameOne. With SSE2, four correspondences at a time, each point's four
+// registers transposed into the arrays: the constructor took 170 instructions a correspondence at
+// |C| = 2480 (N = 3000, 70% inliers) instead of 243 one at a time, 3.6% of the call's (2.0% at
+// N = 300, 2.9% at N = 1000). The last |C| mod 4 go one at a time; the digest of 160 searches
+// (N = 100-3000, all the benchmark's rates) is bit-identical to the scalar loop's.
 template <int Points>
 void fillFloatFrame(const std::vector<SiftCorrespondence>& corr, const double origin[4], double scale,
                     float* const out[4][4], float* offThreshold2, float maxFloat[4]) {
-    float m[4] = {0, 0, 0, 0};
     const int n = (int)corr.size();
-    for (int i = 0; i < n; i++) {
-        const SiftCorrespondence& c = corr[i];
-        const SiftView* views[2] = {&c.v1, &c.v2};
-        for (int v = 0; v < 2; v++) {
-            const SiftView& w = *views[v];
-            const double ox = origin[2 * v], oy = origin[2 * v + 1];
-            float fx = (float)((w.x - ox) * scale), fy = (float)((w.y - oy) * scale);
-            out[0][2 * v][i] = fx;
-            out[0][2 * v + 1][i] = fy;
-            float mx = std::abs(fx), my = std::abs(fy);
-            if (Points == 4) {
-                for (int k = 1; k < 4; k++) {  // k a constant of the unrolled loop
-                    fx = (float)((w.px(k) - ox) * scale);
-                    fy = (float)((w.py(k) - oy) * scale);
-                    out[k][2 * v][i] = fx;
-                    out[k][2 * v + 1][i] = fy;
-                    mx = std::max(mx, std::abs(fx));
-                    my = std::max(my, std::abs(fy));
-                }
-            }
-            m[2 * v] = std::max(m[2 * v], mx);
-            m[2 * v + 1] = std::max(m[2 * v + 1], my);
+    int i = 0;
+    float m[4] = {0, 0, 0, 0};
+#if defined(__SSE2__)
+    const __m128d o[2] = {_mm_loadu_pd(origin), _mm_loadu_pd(origin + 2)}, s = _mm_set1_pd(scale);
+    const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+    __m128 m4 = _mm_setzero_ps();
+    for (; i + 4 <= n; i += 4) {
+        __m128 f[4][4];
+        for (int q = 0; q < 4; q++) {
+            const SiftCorrespondence& c = corr[i + q];
+            frameRegisters<Points>(c, o, s, f[q]);
+            for (int k = 0; k < Points; k++) m4 = _mm_max_ps(m4, _mm_and_ps(f[q][k], absMask));
+            offThreshold2[i + q] = (float)(c.offThreshold2 * scale * scale);
         }
-        offThreshold2[i] = (float)(c.offThreshold2 * scale * scale);
+        for (int k = 0; k < Points; k++) {
+            _MM_TRANSPOSE4_PS(f[0][k], f[1][k], f[2][k], f[3][k]);
+            for (int j = 0; j < 4; j++) _mm_storeu_ps(out[k][j] + i, f[j][k]);
+        }
     }
+    _mm_storeu_ps(m, m4);
+#endif
+    for (; i < n; i++) frameOne<Points>(corr[i], i, origin, scale, out, offThreshold2, m);
     for (int j = 0; j < 4; j++) maxFloat[j] = m[j];
 }
 }  // namespace
