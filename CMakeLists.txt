@@ -74,10 +74,10 @@ if(BEEM_TESTS_ENABLED)
   # The scoring loops have a copy compiled for AVX2, taken at run time where the CPU has it; this
   # run takes the baseline copy (OpenCV's OPENCV_CPU_DISABLE), so that both are tested.
   add_test(NAME opencv_test_beem_baseline_cpu
-           COMMAND opencv_test_beem --gtest_filter=BEEM_SiftSupport.*:BEEM_Estimator.*:BEEM_Solvers.*)
+           COMMAND opencv_test_beem --gtest_filter=BEEM_SiftSupport.*:BEEM_SupportScorer.*:BEEM_Estimator.*:BEEM_Solvers.*)
   set_tests_properties(opencv_test_beem_baseline_cpu PROPERTIES ENVIRONMENT "OPENCV_CPU_DISABLE=AVX2")
   # A short validation run keeps the perf tests from rotting: one sample each, sanity checks on.
-  # It runs the whole grid (all 254 tests: every method, every N up to 10000, every part test), with
+  # It runs the whole grid (all its tests: every method, every N up to 10000, every part test), with
   # no filter: one sample each took about 15 s on the 2-core reference machine, the slowest test being
   # FM_RANSAC at N = 10000 and 10% inliers (1.4 s, all 10000 iterations). The inlier rates of the grid
   # are before the 0.8 ratio test, which roughly doubles them for the methods, so USAC stops early even

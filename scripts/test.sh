@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds everything (warnings in project code are errors), then runs CTest:
-# opencv_test_beem, a short validation run of opencv_perf_beem and the install-and-consume test. No
-# tests found (no OpenCV source for ts) is a failure.
+# opencv_test_beem (and its scoring and estimator tests again with AVX2 disabled), a short
+# validation run of opencv_perf_beem, the samples on aloe and the install-and-consume test. No tests
+# found (no OpenCV source for ts) is a failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BEEM_BUILD_DIR:-build}

@@ -120,5 +120,71 @@ TEST(BEEM_SupportScorer, centre_candidates_are_the_float_bounds_as_bits) {
     EXPECT_GT(nanSeen, 10);
 }
 
+// Keypoint correspondences (four points each: size 4, extra points 10.5 px out, any angle) of a
+// rectified pair: the first @p inliers on the rows of rowShift(0), their second keypoint of the
+// first's size, moved by up to @p noise px in y and turned by up to 0.3 rad (its extra points up to
+// 3.1 px off the first's); the others unrelated.
+std::vector<SiftCorrespondence> rectifiedKeypointPairs(int n, int inliers, double noise, uint64 seed) {
+    RNG rng(seed);
+    std::vector<SiftCorrespondence> corr(n);
+    for (int i = 0; i < n; i++) {
+        SiftCorrespondence& c = corr[i];
+        const double a1 = rng.uniform(0.0, 2 * CV_PI);
+        c.v1.x = rng.uniform(20.0, 620.0);
+        c.v1.y = rng.uniform(20.0, 460.0);
+        c.v1.l = 10.5;
+        c.v1.c = std::cos(a1);
+        c.v1.s = std::sin(a1);
+        c.v2 = c.v1;
+        c.v2.x = c.v1.x - rng.uniform(0.0, 50.0);
+        if (i < inliers) {
+            const double a2 = a1 + rng.uniform(-0.3, 0.3);
+            c.v2.y = c.v1.y + rng.uniform(-noise, noise);
+            c.v2.c = std::cos(a2);
+            c.v2.s = std::sin(a2);
+        } else {
+            const double a2 = rng.uniform(0.0, 2 * CV_PI);
+            c.v2.y = rng.uniform(20.0, 460.0);
+            c.v2.c = std::cos(a2);
+            c.v2.s = std::sin(a2);
+        }
+        c.offThreshold2 = 1.5 * 1.5 * 2 * 2;  // threshold * sqrt(s1 s2), s = size / 2
+    }
+    return corr;
+}
+
+TEST(BEEM_SupportScorer, four_point_members_are_the_double_precision_verdicts) {
+    // The scorer's single-precision copy of the four points is made four correspondences at a
+    // time where SSE2 is available and one at a time for the last |C| mod 4, and must give the
+    // verdicts of sampsonMargin in doubles on every point of each member, wherever it sits in C.
+    // Noise of up to 2.5 px in y puts many centres and extra points near the 1.5 px thresholds.
+    for (int n : {1003, 1001, 64, 3}) {
+        const std::vector<SiftCorrespondence> corr = rectifiedKeypointPairs(n, n / 2, 2.5, 20 + n);
+        const SupportScorer scorer(corr, 1.5);
+        int centresOnlySeen = 0, membersSeen = 0;
+        for (double d : {0.0, 0.4, -0.9}) {
+            const Eigen::Matrix3d F = rowShift(d);
+            double f[9];
+            cv::beem::detail::rowMajorCoefficients(F, f);
+            std::vector<int> expected;
+            for (int i = 0; i < n; i++) {
+                const bool centre = cv::beem::detail::siftCentreConsistent(f, corr[i], 1.5 * 1.5);
+                const bool all = centre && cv::beem::detail::siftExtraPointsConsistent(f, corr[i]);
+                if (all) expected.push_back(i);
+                centresOnlySeen += centre && !all;
+            }
+            std::vector<int> members;
+            EXPECT_EQ((int)expected.size(), scorer.score(F, &members)) << "n " << n << ", d " << d;
+            EXPECT_EQ(expected, members) << "n " << n << ", d " << d;
+            membersSeen += (int)members.size();
+        }
+        // Both verdicts on the extra points occurred: members, and centres whose other points fail.
+        if (n > 64) {
+            EXPECT_GT(membersSeen, n / 4) << n;
+            EXPECT_GT(centresOnlySeen, n / 20) << n;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -15,12 +15,13 @@ namespace detail {
 
 /** The fundamental-matrix generation rule of Section VI for a sample S of SIFT correspondences:
     2 <= |S| < 7: normalized eight-point on the four points of each, without the rank-2 constraint
-    (2-SIFT-NSC); |S| = 7: seven-point on the centres; |S| > 7: normalized eight-point on the centres.
-    @p extra, when >= 0, is local exploration's correspondence from outside S_best: it belongs to S
-    and always contributes its four points. Returns the number of models written to @p F (0..3).
-    With @p pointSamples (point correspondences, no SIFT points: the search's point samples), every
-    member, the extra too, contributes its centre alone: |S| = 7 seven-point, |S| > 7 eight-point,
-    and |S| < 7 gives no model. */
+    (2-SIFT-NSC); |S| = 7 without an extra: seven-point on the centres; otherwise (|S| >= 7)
+    normalized eight-point on the centres. @p extra, when >= 0, is local exploration's
+    correspondence from outside S_best: it belongs to S and always contributes its four points.
+    Returns the number of models written to @p F (0..3). With @p pointSamples (point
+    correspondences, no SIFT points: the search's point samples), every member, the extra too,
+    contributes its centre alone: |S| = 7 seven-point, |S| > 7 eight-point, and |S| < 7 gives no
+    model. */
 int modelFromSample(const std::vector<SiftCorrespondence>& corr, const std::vector<int>& sample, int extra,
                     std::vector<PointPair>& buffer, Eigen::Matrix3d F[3], bool pointSamples = false);
 

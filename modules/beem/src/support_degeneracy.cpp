@@ -189,7 +189,8 @@ double collinearFraction(const NormalizedCentres& p, double thr1, double thr2, d
 // The k-th smallest of v (from 0; v is reordered): the value std::nth_element gives, by a quickselect
 // whose partitions move each element by two stores and a counted step instead of a branch. On
 // coordinates in random order nth_element's branches go either way: its three selections of 256
-// values, twice a call, were 7% of a call's time at |C| = 250 (70% inliers).
+// values (kSubset was 256 then; now at most 128), twice a call, were 7% of a call's time at
+// |C| = 250 (70% inliers).
 double kthSmallest(std::vector<double>& v, size_t k) {
     double* a = v.data();
     size_t lo = 0, hi = v.size();  // the k-th is in [lo, hi)

@@ -489,8 +489,9 @@ struct CV_EXPORTS_W_SIMPLE BEEMReport {
         share is that of its best four-point fit, without the least-squares refit of larger shares;
         no verdict depends on a share that low. */
     CV_PROP_RW double planarFraction;
-    /** @brief The radius around their median that holds 85% of S_best's centres (view 1), over the
-        same radius for all of C: small when S_best sits in one region. */
+    /** @brief The radius around their median that holds 85% of S_best's centres (view 1; of its
+        first 128 members, as planarFraction), over the same radius for the first 128 of C (a random
+        subset: C is in random order): small when S_best sits in one region. */
     CV_PROP_RW double supportSpread;
     /** @brief Fewer than 8 members off the plane, planarFraction >= 0.85 with no more members off
         the plane than chance gives (P_om < 1), or supportSpread < 0.3: S_best alone may not
@@ -628,7 +629,8 @@ BEEMParams::pointOffset is not used.
 @param params the parameters. Default BEEMParams(); BEEMParams::pointOffset and
        BEEMParams::outlierSupport are not used.
 @return a 3x3 CV_64F rank-2 F with x2^T F x1 = 0, or an empty Mat (mask all zeros) when there are
-        fewer than seven usable correspondences or no model with support above chance.
+        fewer than eight usable correspondences (the search does not run: a model needs eight
+        inliers) or no model with support above chance.
 
 Points of different counts or of another layout or depth, ratios of another length, and non-finite
 coordinates or ratios throw cv::Exception naming the argument. Correspondences of the same two

@@ -130,17 +130,19 @@ public:
         conditioned on r <= r_thresh.
 
     The outlier density is fixed; with @p adaptScale the inlier density's stretch s is free over
-    inlierStretchRange() (41 steps even in log, searched coarse to fine; one step when the range is
-    one value), else s = 1. At each s, alpha
-    maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the ratios
-    binned at r_thresh / 250); the s of the largest likelihood is kept. The residual reported is that of the
-    N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so that both fits report the
-    same measure. Of a pair that follows neither density (a blurred or textureless pair) this is less
-    biased than the least-squares fit: @ref beem_priors has the errors of both.
+    inlierStretchRange() (41 steps even in log, searched coarse to fine: every fourth, then the three
+    either side of the best of those; one step when the range is one value), else s = 1. At each s,
+    alpha maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the
+    ratios binned at r_thresh / 125); the s of the largest likelihood is kept. The residual reported
+    is that of the N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so
+    that both fits report the same measure. Of a pair that follows neither density (a blurred or
+    textureless pair) this is less biased than the least-squares fit: @ref beem_priors has the
+    errors of both.
     @param ratios the ratios of the correspondences used (those above ratioThreshold are ignored)
     @param ratioThreshold r_thresh (BEEMParams::ratioThreshold, default 0.8)
     @param cdfPoints N_R of the reported residual (BEEMParams::cdfPoints, default 20)
-    @param adaptScale free stretch s over [0.7, 2.5] (BEEMParams::adaptPrior, default true); else s = 1
+    @param adaptScale free stretch s over inlierStretchRange() ([0.7, 2.5] for the SIFT prior,
+           [0.7, 1.6] for ORB's; BEEMParams::adaptPrior, default true); else s = 1
     @return alpha-hat, the stretch and the RMS residual of the CDF equations */
     InlierRateFit fitInlierRateEM(const std::vector<float>& ratios, double ratioThreshold, int cdfPoints,
                                   bool adaptScale) const;
@@ -178,7 +180,8 @@ private:
     std::vector<float> inliers_, outliers_;          // sorted
     std::vector<float> inlierTable_, outlierTable_;  // KDE tabulated on a fine grid over [0, 1]
     // For the cells of a grid over [0, 2), the number of samples below each cell: the empirical
-    // CDFs in O(1), exactly (the scale fit evaluates them about 1300 times per call).
+    // CDFs in O(1), exactly (fitInlierRate's stretch search evaluates them up to ~500 times a call
+    // at N_R = 20).
     std::vector<int> inlierCells_, outlierCells_;
     double stretchLo_ = 0.7, stretchHi_ = 2.5;
     bool shipped_ = false;  // a createDefault() instance, shared: not to be changed
