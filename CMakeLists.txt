@@ -106,6 +106,12 @@ if(BEEM_TESTS_ENABLED AND BEEM_BUILD_SAMPLES)
                      "-DPICTURES=${_${_name}_pictures}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/BeemSampleTest.cmake)
     set_tests_properties(beem_sample_${_name} PROPERTIES TIMEOUT 300)
   endforeach()
+  # The A/B timing tool loads a build twice and must find the same F on every scene.
+  add_test(NAME beem_ab_timing_same_build
+           COMMAND beem_ab_timing --lib-a=$<TARGET_FILE:opencv_beem> --lib-b=$<TARGET_FILE:opencv_beem>
+                   --sizes=100,300 --scenes=4 --reps=1)
+  set_tests_properties(beem_ab_timing_same_build PROPERTIES PASS_REGULAR_EXPRESSION "\\| 100 \\|[^\n]* 4 of 4 \\|[\r\n]+\\| 300 \\|[^\n]* 4 of 4 \\|"
+                       TIMEOUT 120)
 endif()
 
 include(cmake/BeemInstall.cmake)

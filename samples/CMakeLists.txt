@@ -20,3 +20,5 @@ foreach(_src ${_beem_samples})
   target_compile_options(${_name} PRIVATE ${BEEM_WARNING_FLAGS})
   set_target_properties(${_name} PROPERTIES CXX_STANDARD 17)
 endforeach()
+# beem_ab_timing loads two builds of the library with dlopen.
+target_link_libraries(beem_ab_timing PRIVATE ${CMAKE_DL_LIBS})

@@ -136,21 +136,11 @@ const char* cacheStateText(CacheState state) {
     }
 }
 
-// Writes one byte of every cache line of a buffer twice the size of the last-level cache (their
-// sum is stored where the compiler must keep it, so that the writes are made).
-volatile uchar flushSum;
-void flushCaches() {
-    static std::vector<uchar> buffer(64u << 20);
-    uchar sum = 0;
-    for (size_t i = 0; i < buffer.size(); i += 64) sum = (uchar)(sum + ++buffer[i]);
-    flushSum = sum;
-}
-
 // Brings the caches to @p state before a timed call: the flush, or @p warmUp (the same method's
 // untimed call on another scene).
 template <typename WarmUp>
 void prepareCaches(CacheState state, WarmUp warmUp) {
-    if (state == CACHE_COLD) flushCaches();
+    if (state == CACHE_COLD) beem::flushCaches();
     if (state == CACHE_WARM) warmUp();
 }
 

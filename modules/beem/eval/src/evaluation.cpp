@@ -96,6 +96,17 @@ void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio, 
     }
 }
 
+namespace {
+volatile uchar flushSum;  // the writes' sum, kept where the compiler must make them
+}  // namespace
+
+void flushCaches() {
+    static std::vector<uchar> buffer(64u << 20);
+    uchar sum = 0;
+    for (size_t i = 0; i < buffer.size(); i += 64) sum = (uchar)(sum + ++buffer[i]);
+    flushSum = sum;
+}
+
 MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
                     double ratioThreshold, int priorDetector) {
     CV_Assert(method >= 0 && method < METHOD_COUNT);

@@ -68,6 +68,11 @@ void methodInput(const TwoViewCase& c, double ratioThreshold, bool sortByRatio, 
 MethodRun runMethod(const TwoViewCase& c, int method, double threshold, int maxIters, int seed,
                     double ratioThreshold = 0.8, int priorDetector = 0);
 
+/** @brief Evicts this thread's code and data from the caches before a timed call: one byte of every
+    cache line of a 64 MiB buffer (twice a 32 MiB last-level cache) is written, as the feature
+    detection and matching between two estimations in a pipeline would. */
+void flushCaches();
+
 /** @brief How good an estimate is on a labelled case. */
 struct CaseScore {
     /** isSuccess, and a model was returned; on a case without labelled inliers (an unrelated pair)
