@@ -17,12 +17,13 @@
 // RTLD_DEEPBIND, so that each calls its own functions, not those of the copy this tool links for the
 // scenes). They must share BEEMParams' layout (the public header of both builds).
 //
-// How fine: the same library under two paths gives B / A within 0.99-1.01 (a 1% bias towards B, the
-// copy loaded second, in 3 of 3 runs at N = 300; 2026-12-25). Measured with it (N = 300 and 3000,
-// 70% inliers, 50 scenes, cold caches): SupportScorer's SSE2 frame -2.5 to -3% at N = 3000; std::
-// nth_element in place of SupportDegeneracy's branch-free quickselect +5 to +8% at N = 300 (2% fewer
-// instructions, but mispredicted branches); an unrolled Householder step in place of a loop, 153
-// fewer lines of code read cold, no change that shows.
+// How fine: the same library under two paths gives B / A within 0.99-1.01 on a quiet machine (a 1%
+// bias towards B, the copy loaded second, in 3 of 3 runs at N = 300), 0.98-1.02 under other load
+// (2026-12-25): run that null test first. Measured with it (N = 300 and 3000, 70% inliers, 50
+// scenes, cold caches): SupportScorer's SSE2 frame -2.5 to -3% at N = 3000; std::nth_element in
+// place of SupportDegeneracy's branch-free quickselect +5 to +8% at N = 300 (2% fewer instructions,
+// but mispredicted branches); an unrolled Householder step in place of a loop, 153 fewer lines of
+// code read cold, no change that shows.
 //
 // Prints a Markdown table: per N, the median over scenes of each scene's median time over the
 // repetitions, B / A, both against USAC_DEFAULT, and on how many scenes A and B returned the same F

@@ -144,7 +144,11 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
     // A fitted start is costed by the weighted pass, so that when it is kept (most calls) the
     // first round's normal matrix comes with its cost: one pass over C fewer (the refinement was
     // 0.28 ms of 1 on aloe at 1/2 scale).
-    std::vector<int> set;
+    // The passes' inlier lists, swapped from round to round: each sized once for all of C.
+    std::vector<int> set, next;
+    set.reserve(corr.size());
+    next.reserve(corr.size());
+    inliers.reserve(corr.size());
     EpipolarMoments moments, nextMoments;
     bool haveMoments = false;
     auto keepIfCheaper = [&](const Eigen::Matrix3d& candidate) {
@@ -207,7 +211,6 @@ bool refineFinalModel(const std::vector<SiftCorrespondence>& corr, const Eigen::
             addCentre(moments, c, t1, t2, sampsonWeight(g));
         }
     }
-    std::vector<int> next;
     for (int it = 0; it < iterations && inliers.size() >= 8; it++) {
         const Matrix9d M = moments.normalMatrix();
         if (fundamentalFromNormalMatrix(M, t1, t2, true, fitted) != 1) break;

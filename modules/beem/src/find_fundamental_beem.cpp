@@ -326,7 +326,9 @@ std::vector<int> usedCorrespondences(const std::vector<float>& ratios, bool have
                                      const BEEMParams& params, std::vector<float>& fitRatios,
                                      BEEMReport& report) {
     std::vector<int> usedIndex;
+    usedIndex.reserve(first.size());
     fitRatios.clear();
+    if (haveRatios) fitRatios.reserve(first.size());
     for (size_t i = 0; i < first.size(); i++) {
         if (first[i] != (int)i) {
             report.duplicates++;

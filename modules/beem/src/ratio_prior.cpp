@@ -342,8 +342,10 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
     // empirical CDF at the N_R points by counting each ratio at the first point at or above it (the
     // same counts as a search in the sorted ratios, without the sort: 6% of a call on aloe at 1/2
     // scale).
+    // The bins are a constant: their buffers are arrays on the stack (six heap allocations a call
+    // fewer).
     const int bins = 125;
-    std::vector<double> count(bins, 0.0);
+    double count[bins] = {0};
     const double toBin = bins / ratioThreshold;
     std::vector<float> rhoAt(cdfPoints);
     for (int j = 0; j < cdfPoints; j++) rhoAt[j] = (float)((j + 1) * ratioThreshold / (cdfPoints + 1));
@@ -360,15 +362,15 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         firstAbove[j]++;
     }
     if (used == 0) return best;
-    std::vector<double> center, weight;
+    double center[bins], weight[bins];  // of the m bins that hold a ratio
+    size_t m = 0;
     for (int b = 0; b < bins; b++)
         if (count[b] > 0) {
-            center.push_back((b + 0.5) * ratioThreshold / bins);
-            weight.push_back(count[b]);
+            center[m] = (b + 0.5) * ratioThreshold / bins;
+            weight[m++] = count[b];
         }
-    const size_t m = center.size();
     const double outMass = std::max(1e-12, outlierCdf(ratioThreshold));
-    std::vector<double> fo(m), fi(m), mix(m);
+    double fo[bins], fi[bins], mix[bins];
     for (size_t b = 0; b < m; b++) fo[b] = outlierDensity(center[b]) / outMass;
     // The stretches tried: 41 even in log over the prior's range ([0.7, 2.5] for SIFT, chosen on the
     // training warps of the default prior; modules/beem/doc/priors.md).
@@ -393,9 +395,9 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         // is a chain of dependent additions: the pass ran at the latency of the division).
         const auto derivatives = [&](double a, double& d1, double& d2) {
             double s1[2] = {0, 0}, s2[2] = {0, 0};
-            const double* pi = fi.data();
-            const double* po = fo.data();
-            const double* pw = weight.data();
+            const double* pi = fi;
+            const double* po = fo;
+            const double* pw = weight;
             size_t b = 0;
             for (; b + 1 < m; b += 2)
                 for (int l = 0; l < 2; l++) {
@@ -450,7 +452,7 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         // The logarithms by OpenCV's vectorised log64f, all bins in one call (std::log one by one
         // was a quarter of the fit's time).
         for (size_t b = 0; b < m; b++) mix[b] = a * fi[b] + (1 - a) * fo[b];
-        hal::log64f(mix.data(), mix.data(), (int)m);
+        hal::log64f(mix, mix, (int)m);
         double logLikelihood = 0;
         for (size_t b = 0; b < m; b++) logLikelihood += weight[b] * mix[b];
         return logLikelihood;

@@ -283,6 +283,7 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
     const size_t refitWorthy = std::max<size_t>(1, (size_t)std::ceil(0.5 * kTwoPlaneShare * m));
     RNG rng(0x48u + (uint64)m);
     std::vector<int> inliers;
+    inliers.reserve(m);
     size_t best = 0;
     HomographyTest plane{};  // the best homography's test, for the members off it
     for (int s = 0; s < samples && best < enough; s++) {
@@ -315,9 +316,11 @@ double SupportDegeneracy::planarFraction(const std::vector<int>& members, std::v
         best = held;
         plane = refitted;
     }
-    if (off && best > 0)
+    if (off && best > 0) {
+        off->reserve((size_t)m);
         for (int j = 0; j < m; j++)
             if (!plane(p.x1[j], p.y1[j], p.x2[j], p.y2[j])) off->push_back(members[j]);
+    }
     const double onALine = collinearFraction(p, 2 * threshold_ * p.scale1, thr, kDegenerateShare, rng);
     return std::max((double)best / m, onALine);
 }
