@@ -1058,5 +1058,43 @@ TEST(BEEM_API, too_few_usable_correspondences_give_an_empty_Mat) {
     EXPECT_TRUE(F.empty());
 }
 
+TEST(BEEM_API, every_mask_kind_gets_the_same_mask) {
+    // The mask is written straight into a Mat or a vector that is one block, and through copyTo
+    // into anything else: a UMat, a column of a larger Mat (which must keep its other columns).
+    SyntheticSceneParams p;
+    p.numCorrespondences = 301;  // an odd count: rows of the wider Mat below are not one block
+    p.inlierRate = 0.5;
+    p.seed = 7;
+    const TwoViewCase c = usableSubset(makeSyntheticScene(p));
+    Mat reference;
+    const Mat F = findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, reference);
+    ASSERT_FALSE(F.empty());
+    const int n = (int)c.ratios.size();
+    ASSERT_EQ(n, reference.rows);
+    ASSERT_GT(countNonZero(reference), 8);
+
+    std::vector<uchar> asVector;
+    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, asVector);
+    EXPECT_EQ(0, cvtest::norm(reference, Mat(asVector), NORM_INF));
+
+    Mat preallocated(n, 1, CV_8U, Scalar(7));  // the right size and type: written in place
+    const uchar* data = preallocated.data;
+    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, preallocated);
+    EXPECT_EQ(data, preallocated.data);
+    EXPECT_EQ(0, cvtest::norm(reference, preallocated, NORM_INF));
+
+    Mat wide(n, 3, CV_8U, Scalar(9));
+    Mat column = wide.col(1);
+    ASSERT_FALSE(column.isContinuous());
+    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, column);
+    EXPECT_EQ(0, cvtest::norm(reference, wide.col(1), NORM_INF));
+    EXPECT_EQ(n, countNonZero(wide.col(0) == 9));
+    EXPECT_EQ(n, countNonZero(wide.col(2) == 9));
+
+    UMat asUMat;
+    findFundamentalMatBEEM(c.keypoints1, c.keypoints2, c.ratios, asUMat);
+    EXPECT_EQ(0, cvtest::norm(reference, asUMat.getMat(ACCESS_READ), NORM_INF));
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -290,7 +290,19 @@ int writeMask(OutputArray mask, const std::vector<int>& standIn, const std::vect
     for (int i : inliers) in[usedIndex[i]] = 1;
     int count = 0;
     for (int i = 0; i < n; i++) count += in[i] = in[standIn[i]];
-    if (mask.needed()) Mat(n, 1, CV_8U, in.data()).copyTo(mask);
+    if (!mask.needed()) return count;
+    // Written straight into a Mat or vector that is one block: Mat::copyTo's general path is
+    // OpenCV code that every call read cold (beem_ab_timing: 1-3% of a call at N = 300, 70%
+    // inliers). A UMat, or a view into a larger Mat, goes through copyTo.
+    if (mask.isMat() || mask.isVector()) {
+        mask.create(n, 1, CV_8U);
+        Mat m = mask.getMat();
+        if (m.isContinuous()) {
+            std::copy(in.begin(), in.end(), m.ptr<uchar>());
+            return count;
+        }
+    }
+    Mat(n, 1, CV_8U, in.data()).copyTo(mask);
     return count;
 }
 
