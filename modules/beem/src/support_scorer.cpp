@@ -318,8 +318,8 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
         if (members) members->clear();
         return 0;
     }
-    if (members && found_.size() < (size_t)n_) found_.resize(n_);
-    int* out = members ? found_.data() : nullptr;
+    if (members) members->resize(n_);
+    int* out = members ? members->data() : nullptr;
     const FloatModel model = floatModel(F);
     double f[9];  // F row by row, for the tests in doubles
     rowMajorCoefficients(F, f);
@@ -339,7 +339,7 @@ int SupportScorer::score(const Eigen::Matrix3d& F, std::vector<int>* members, in
             return -1;
         }
     }
-    if (members) members->assign(found_.begin(), found_.begin() + count);
+    if (members) members->resize(count);
     return count;
 }
 

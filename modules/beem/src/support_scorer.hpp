@@ -97,10 +97,6 @@ private:
     float fThr2_;
     double centre1_[2], centre2_[2], scale_;
     double maxFloat_[4], maxPixel_[4];  // the largest |x1|, |y1|, |x2|, |y2| of all points, in each frame
-    // score()'s members as the blocks find them, copied out at the end: a caller's vector then
-    // grows to the supports it is given, not to |C| at every count (at N = 300, 70% inliers, that
-    // was 11 of a call's 150 allocations), and a count stopped at the bar allocates nothing.
-    mutable std::vector<int> found_;
 };
 
 }  // namespace detail
