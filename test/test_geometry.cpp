@@ -254,6 +254,32 @@ TEST(BEEM_TwoSiftPoints, layout_follows_size_and_angle) {
     }
 }
 
+TEST(BEEM_TwoSiftPoints, directions_are_within_three_float_steps_and_quarter_turns_exact) {
+    // The directions of the extra points, (cos, sin) of the angle, against double precision over
+    // [0, 360) in steps of 0.01 degree and at the float neighbours of the octant bounds, where the
+    // reduction to within 45 degrees of a quarter turn changes k: within 2e-7 (three float steps
+    // below 1; rounding alone gives one), and 0, 90, 180 and 270 degrees exactly on the axes.
+    std::vector<float> angles;
+    for (int i = 0; i < 36000; i++) angles.push_back(i * 0.01f);
+    for (int b = 1; b < 8; b++)
+        for (float a : {std::nextafter(45.f * b, 0.f), 45.f * b, std::nextafter(45.f * b, 360.f)})
+            angles.push_back(a);
+    double worst = 0;
+    for (float a : angles) {
+        Point2d p[4];
+        twoSiftPoints(KeyPoint(Point2f(0, 0), 1.f, a), 1.0, p);  // l = 1: p[1] = (cos, sin)
+        const double t = a * CV_PI / 180;
+        worst = std::max(worst, std::max(std::abs(p[1].x - std::cos(t)), std::abs(p[1].y - std::sin(t))));
+    }
+    EXPECT_LT(worst, 2e-7);
+    const Point2d axes[4] = {Point2d(1, 0), Point2d(0, 1), Point2d(-1, 0), Point2d(0, -1)};
+    for (int q = 0; q < 4; q++) {
+        Point2d p[4];
+        twoSiftPoints(KeyPoint(Point2f(0, 0), 1.f, 90.f * q), 1.0, p);
+        EXPECT_EQ(axes[q], p[1]) << 90 * q << " degrees";
+    }
+}
+
 TEST(BEEM_TwoSiftPoints, any_finite_angle_gives_points_at_the_offset) {
     // Angles outside [0, 360), up to float's largest: the directions stay unit vectors (OpenCV's
     // polarToCart alone gives infinities from about 1e30 degrees), and 30 + 360 k is 30.

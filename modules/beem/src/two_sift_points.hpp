@@ -44,10 +44,11 @@ struct SiftCorrespondence {
 };
 
 /** The cosine and sine of the angle (KeyPoint::angle, degrees) of each listed keypoint
-    (@p indices into @p keypoints), by cv::polarToCart in single precision:
-    vectorised, 4 ns a keypoint against 12 for std::cos and std::sin of the float angle (at |C| =
-    3170, 0.05 ms of a 1 ms call), within 4e-7 of them (2e-5 px at l = 50 px). One keypoint or many
-    give the same values. */
+    (@p indices into @p keypoints), in single precision by a polynomial of the angle within 45
+    degrees of a quarter turn: within 9e-8 of std::cos and std::sin in double precision, 6 ns a
+    keypoint with warm caches. It replaced cv::polarToCart (4 ns a keypoint, within 2.3e-7), whose
+    code, read cold at every call, cost 16-21 us for 250 keypoints after a cache flush against
+    5.5-7 us. One keypoint or many give the same values. */
 void keypointDirections(const std::vector<KeyPoint>& keypoints, const std::vector<int>& indices,
                         std::vector<float>& c, std::vector<float>& s);
 
