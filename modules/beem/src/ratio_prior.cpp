@@ -457,9 +457,13 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
         for (size_t b = 0; b < m; b++) logLikelihood += weight[b] * mix[b];
         return logLikelihood;
     };
-    // Coarse to fine, as fitInlierRate's stretch search: every fourth stretch, then the three
-    // either side of the best of those (17 fits instead of 41; on the training warps the same
-    // alpha as the whole grid to 0.001 in mean).
+    // Coarse to fine: every eighth stretch, then the stretches 4, 2 and 1 steps either side of the
+    // best so far, each pair around the best after the last (12 fits instead of 41). Every fourth
+    // stretch and then the three either side of the best of those (17 fits) gave on the training
+    // warps the same mean errors to 0.002 (beem_learn_prior --evaluate; degraded 0.059 against
+    // 0.061 here, one tilted warp fewer collapsed) and the same search training sets (18140, here
+    // 18139), at 1.4 times the fit's instructions, which are a quarter of a call's at N = 300.
+    // A coarser grid, 11 stretches (8 fits), gave 18125.
     double bestLogLikelihood = -HUGE_VAL, alpha = 0.5;
     int bestK = -1;
     const auto tryScale = [&](int k) {
@@ -471,12 +475,13 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
             bestK = k;
         }
     };
-    for (int k = 0; k < steps; k += 4) tryScale(k);
-    const int coarse = bestK;
-    if (coarse >= 0 && steps > 1) {
+    for (int k = 0; k < steps; k += 8) tryScale(k);
+    for (int half = 4; half >= 1 && bestK >= 0 && steps > 1; half /= 2) {
+        const int centre = bestK;
         alpha = best.alpha;
-        for (int k = std::max(0, coarse - 3); k <= std::min(steps - 1, coarse + 3); k++)
-            if (k != coarse) tryScale(k);
+        if (centre - half >= 0) tryScale(centre - half);
+        alpha = best.alpha;
+        if (centre + half < steps) tryScale(centre + half);
     }
     // The CDF residual at the fit, from the counts of the first pass.
     const double inT = std::max(1e-12, inlierCdf(ratioThreshold, best.scale));

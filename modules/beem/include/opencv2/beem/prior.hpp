@@ -130,8 +130,8 @@ public:
         conditioned on r <= r_thresh.
 
     The outlier density is fixed; with @p adaptScale the inlier density's stretch s is free over
-    inlierStretchRange() (41 steps even in log, searched coarse to fine: every fourth, then the three
-    either side of the best of those; one step when the range is one value), else s = 1. At each s,
+    inlierStretchRange() (41 steps even in log, searched coarse to fine: every eighth, then 4, 2 and
+    1 steps either side of the best so far; one step when the range is one value), else s = 1. At each s,
     alpha maximises the likelihood (the EM fixed point, found by safeguarded Newton steps on the
     ratios binned at r_thresh / 125); the s of the largest likelihood is kept. The residual reported
     is that of the N_R = @p cdfPoints CDF equations of fitInlierRate at the fitted alpha and s, so
