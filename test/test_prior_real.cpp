@@ -91,7 +91,7 @@ TEST(BEEM_Prior_Real, estimate_is_the_reports) {
 }
 
 // Issue #14's bar for sharp real pairs, mean |alpha-hat - alpha| <= 0.05, is not met (measured
-// 0.118: the chessboard pairs 0.119, over by 0.10 on average, graf 0.16 under; aloe 0.06 over), hence
+// 0.115: the chessboard pairs 0.116, over by 0.10 on average, graf 0.16 under; aloe 0.06 over), hence
 // disabled; run it with --gtest_also_run_disabled_tests. On the training warps the same fit's
 // error is 0.035 on sharp warps and 0.06 on the real training pairs (modules/beem/doc/priors.md).
 // The bar is at the floor of any learned prior on these pairs: a prior learned from each pair's own
