@@ -45,10 +45,11 @@ struct SiftCorrespondence {
 
 /** The cosine and sine of the angle (KeyPoint::angle, degrees) of each listed keypoint
     (@p indices into @p keypoints), in single precision by a polynomial of the angle within 45
-    degrees of a quarter turn: within 9e-8 of std::cos and std::sin in double precision, 6 ns a
-    keypoint with warm caches. It replaced cv::polarToCart (4 ns a keypoint, within 2.3e-7), whose
-    code, read cold at every call, cost 16-21 us for 250 keypoints after a cache flush against
-    5.5-7 us. One keypoint or many give the same values. */
+    degrees of a quarter turn: within 9e-8 of std::cos and std::sin in double precision. It
+    replaced cv::polarToCart (within 2.3e-7): with warm caches 5.2 ns a keypoint against 9-10.6 for
+    the same gather and polarToCart (250 and 8000 keypoints in a shuffled order), and after a cache
+    flush 5.5-7 us for 250 keypoints against 16-21 us (polarToCart's code read cold at every call).
+    One keypoint or many give the same values. */
 void keypointDirections(const std::vector<KeyPoint>& keypoints, const std::vector<int>& indices,
                         std::vector<float>& c, std::vector<float>& s);
 
