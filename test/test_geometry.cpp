@@ -256,9 +256,10 @@ TEST(BEEM_TwoSiftPoints, layout_follows_size_and_angle) {
 
 TEST(BEEM_TwoSiftPoints, directions_are_within_three_float_steps_and_quarter_turns_exact) {
     // The directions of the extra points, (cos, sin) of the angle, against double precision over
-    // [0, 360) in steps of 0.01 degree and at the float neighbours of the octant bounds, where the
-    // reduction to within 45 degrees of a quarter turn changes k: within 2e-7 (three float steps
-    // below 1; rounding alone gives one), and 0, 90, 180 and 270 degrees exactly on the axes.
+    // [0, 360) in steps of 0.01 degree and at the float neighbours of the multiples of 45 degrees
+    // (at the odd ones the reduction to within 45 degrees of a quarter turn changes k): within
+    // 2e-7 (three float steps below 1; rounding alone gives one), and 0, 90, 180 and 270 degrees
+    // exactly on the axes.
     std::vector<float> angles;
     for (int i = 0; i < 36000; i++) angles.push_back(i * 0.01f);
     for (int b = 1; b < 8; b++)

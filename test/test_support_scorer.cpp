@@ -137,17 +137,11 @@ std::vector<SiftCorrespondence> rectifiedKeypointPairs(int n, int inliers, doubl
         c.v1.s = std::sin(a1);
         c.v2 = c.v1;
         c.v2.x = c.v1.x - rng.uniform(0.0, 50.0);
-        if (i < inliers) {
-            const double a2 = a1 + rng.uniform(-0.3, 0.3);
-            c.v2.y = c.v1.y + rng.uniform(-noise, noise);
-            c.v2.c = std::cos(a2);
-            c.v2.s = std::sin(a2);
-        } else {
-            const double a2 = rng.uniform(0.0, 2 * CV_PI);
-            c.v2.y = rng.uniform(20.0, 460.0);
-            c.v2.c = std::cos(a2);
-            c.v2.s = std::sin(a2);
-        }
+        const bool inlier = i < inliers;
+        const double a2 = inlier ? a1 + rng.uniform(-0.3, 0.3) : rng.uniform(0.0, 2 * CV_PI);
+        c.v2.y = inlier ? c.v1.y + rng.uniform(-noise, noise) : rng.uniform(20.0, 460.0);
+        c.v2.c = std::cos(a2);
+        c.v2.s = std::sin(a2);
         c.offThreshold2 = 1.5 * 1.5 * 2 * 2;  // threshold * sqrt(s1 s2), s = size / 2
     }
     return corr;

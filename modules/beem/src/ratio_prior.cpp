@@ -475,8 +475,9 @@ InlierRateFit RatioPrior::fitInlierRateEM(const std::vector<float>& ratios, doub
             bestK = k;
         }
     };
-    for (int k = 0; k < steps; k += 8) tryScale(k);
-    for (int half = 4; half >= 1 && bestK >= 0 && steps > 1; half /= 2) {
+    const int coarseStep = 8;
+    for (int k = 0; k < steps; k += coarseStep) tryScale(k);
+    for (int half = coarseStep / 2; half >= 1 && bestK >= 0 && steps > 1; half /= 2) {
         const int centre = bestK;
         alpha = best.alpha;
         if (centre - half >= 0) tryScale(centre - half);
